@@ -8,6 +8,7 @@
 //! * [`kinematics`]: noise-free ball and dash motion;
 //! * [`Rng`]: the seeded generator that makes matches reproducible.
 
+pub mod command;
 pub mod frame;
 pub mod geom;
 pub mod kinematics;
@@ -17,6 +18,7 @@ mod playmode;
 mod rng;
 mod side;
 
+pub use command::{BodyCommand, ClientCommand};
 pub use frame::{state, BallState, Counters, Frame, PlayerState, ViewQuality};
 pub use geom::{normalize_angle, normalize_deg, Vec2};
 pub use params::{NoiseModel, OffsideRule, ParamError, PlayerParams, PlayerType, Profile, Rules, ServerParams};
