@@ -1,0 +1,1 @@
+//! rcssserver log readers and writers (in progress).
