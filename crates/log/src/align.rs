@@ -1,0 +1,88 @@
+//! rcg/rcl alignment of kicks (log-formats.md 2.7): the kicker of show T+1
+//! (KICK set, KICK_FAULT clear) sent `(kick ...)` at T in the rcl.
+
+use crate::rcg::Rcg;
+use crate::rcl::{Command, Rcl, RclEvent, Sender};
+use goalmine_core::{BodyCommand, PlayerId, Side};
+use std::collections::HashMap;
+
+/// One successful kick seen in the rcg and the rcl command that made it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KickMatch {
+    /// Index into `Rcg::frames` of the show with the KICK bit (time T+1).
+    pub frame_index: usize,
+    /// That show's cycle.
+    pub show_time: u32,
+    /// The kicker.
+    pub player: PlayerId,
+    /// Index into `Rcl::entries` of the matching command line, if found.
+    pub rcl_index: Option<usize>,
+    /// The command's time (normally `show_time - 1`).
+    pub command_time: Option<u32>,
+    /// Power and direction of the matched `(kick POWER DIR)`.
+    pub power_dir: Option<(f64, f64)>,
+}
+
+/// Successful kicks of the rcg: (frame index, kicker), in order.
+pub fn rcg_kicks(rcg: &Rcg) -> Vec<(usize, PlayerId)> {
+    let mut out = Vec::new();
+    for (i, f) in rcg.frames.iter().enumerate() {
+        for p in &f.players {
+            if p.kicked() {
+                out.push((i, p.id()));
+            }
+        }
+    }
+    out
+}
+
+/// Every rcl kick command per player, in order: (entry index, time, power, dir).
+/// Players are mapped to sides through the rcg's team names.
+pub fn rcl_kicks(rcg: &Rcg, rcl: &Rcl) -> HashMap<PlayerId, Vec<(usize, u32, f64, f64)>> {
+    let mut m: HashMap<PlayerId, Vec<(usize, u32, f64, f64)>> = HashMap::new();
+    for (i, e) in rcl.entries.iter().enumerate() {
+        let RclEvent::Commands { sender: Sender::Player { team, unum }, commands } = &e.event else { continue };
+        let side = if rcg.teams[0].as_deref() == Some(team.as_str()) {
+            Side::Left
+        } else if rcg.teams[1].as_deref() == Some(team.as_str()) {
+            Side::Right
+        } else {
+            continue;
+        };
+        for c in commands {
+            if let Command::Body(BodyCommand::Kick { power, dir }) = c {
+                m.entry(PlayerId { side, unum: *unum }).or_default().push((i, e.time, *power, *dir));
+            }
+        }
+    }
+    m
+}
+
+/// For each successful rcg kick, the rcl kick command that made it: the
+/// kicker's next unused kick command with time in [T-2, T] for the show at
+/// T (i.e. T-1 within one cycle), matched in order per player. Kick commands
+/// skipped over are the ones that failed (KICK_FAULT, or not executed).
+pub fn align_kicks(rcg: &Rcg, rcl: &Rcl) -> Vec<KickMatch> {
+    let cmds = rcl_kicks(rcg, rcl);
+    let mut cursor: HashMap<PlayerId, usize> = HashMap::new();
+    let mut out = Vec::new();
+    for (fi, pid) in rcg_kicks(rcg) {
+        let t = rcg.frames[fi].time;
+        let mut m = KickMatch { frame_index: fi, show_time: t, player: pid, rcl_index: None, command_time: None, power_dir: None };
+        if let Some(list) = cmds.get(&pid) {
+            let c = cursor.entry(pid).or_insert(0);
+            while *c < list.len() && list[*c].1 + 2 < t {
+                *c += 1;
+            }
+            if *c < list.len() && list[*c].1 <= t {
+                let (i, ct, p, d) = list[*c];
+                m.rcl_index = Some(i);
+                m.command_time = Some(ct);
+                m.power_dir = Some((p, d));
+                *c += 1;
+            }
+        }
+        out.push(m);
+    }
+    out
+}
