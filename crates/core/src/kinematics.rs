@@ -36,6 +36,29 @@ pub fn dash_travel(accel: f64, decay: f64, n: u32) -> f64 {
     d
 }
 
+/// Kok et al.'s lateral spread of a kicked ball after `d` metres:
+/// sigma(d) = -a ln(1 - d / d_max). Their fit (the paper's eq. 6) is a = 1.88,
+/// d_max = 45; it grows without bound towards d_max. None at or past d_max.
+pub fn kok_sigma(d: f64, a: f64, d_max: f64) -> Option<f64> {
+    (d < d_max && d_max > 0.0).then(|| -a * (1.0 - d / d_max).ln())
+}
+
+/// Kok et al.'s constants for [`kok_sigma`].
+pub const KOK_A: f64 = 1.88;
+pub const KOK_D_MAX: f64 = 45.0;
+
+/// Least-squares `a` of `std ~ -a ln(1 - d / d_max)` through the origin.
+pub fn fit_kok_a(distances: &[f64], stds: &[f64], d_max: f64) -> Option<f64> {
+    let (mut sg, mut gg) = (0.0, 0.0);
+    for (&d, &s) in distances.iter().zip(stds) {
+        if let (Some(g), true) = (kok_sigma(d, 1.0, d_max), s.is_finite()) {
+            sg += s * g;
+            gg += g * g;
+        }
+    }
+    (gg > 0.0).then(|| sg / gg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -51,6 +74,17 @@ mod tests {
         assert!((ball_cycles_to(20.0, 3.0, 0.94).unwrap() - 8.26).abs() < 0.01);
         assert!(ball_cycles_to(46.0, 2.7, 0.94).is_none());
         assert!((ball_max_travel(2.7, 0.94) - 45.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn kok_sigma_matches_the_spec_table() {
+        for (d, want) in [(5.0, 0.221), (10.0, 0.472), (20.0, 1.105), (30.0, 2.065), (40.0, 4.131)] {
+            assert!((kok_sigma(d, KOK_A, KOK_D_MAX).unwrap() - want).abs() < 1e-3, "d={d}");
+        }
+        assert!(kok_sigma(45.0, KOK_A, KOK_D_MAX).is_none());
+        let d = [5.0, 10.0, 20.0];
+        let s: Vec<f64> = d.iter().map(|&x| kok_sigma(x, 1.5, 45.0).unwrap()).collect();
+        assert!((fit_kok_a(&d, &s, 45.0).unwrap() - 1.5).abs() < 1e-12);
     }
 
     #[test]

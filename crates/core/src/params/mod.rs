@@ -56,14 +56,26 @@ pub struct Profile {
 }
 
 impl Profile {
-    /// rcssserver 19.0.0 defaults.
+    /// rcssserver 19.0.0 defaults, except that extra time and penalties are
+    /// off (goalmine's matches end after normal time unless asked otherwise;
+    /// `ServerParams::default()` keeps rcssserver's own 2 extra halves).
     pub fn v19() -> Self {
-        Profile { name: "v19".into(), server: ServerParams::default(), player: PlayerParams::default(), rules: Rules::v19() }
+        let server = ServerParams { nr_extra_halfs: 0, penalty_shoot_outs: false, ..ServerParams::default() };
+        Profile { name: "v19".into(), server, player: PlayerParams::default(), rules: Rules::v19() }
     }
 
-    /// The 2005-2007 era (rcssserver 9.x-11.1), the physics of the paper's data.
+    /// The 2005-2007 era (rcssserver 9.x-11.1), the physics of the paper's
+    /// data; extra time and penalties off as in [`Profile::v19`].
     pub fn v11() -> Self {
-        Profile { name: "v11".into(), server: ServerParams::v11(), player: PlayerParams::v11(), rules: Rules::v11() }
+        let server = ServerParams { nr_extra_halfs: 0, penalty_shoot_outs: false, ..ServerParams::v11() };
+        Profile { name: "v11".into(), server, player: PlayerParams::v11(), rules: Rules::v11() }
+    }
+
+    /// Turns on extra time (`halves` extra halves) and a penalty shoot-out.
+    pub fn with_extra_time(mut self, halves: i64, penalties: bool) -> Self {
+        self.server.nr_extra_halfs = halves;
+        self.server.penalty_shoot_outs = penalties;
+        self
     }
 
     /// A named profile.

@@ -267,8 +267,6 @@ pub struct Rules {
     pub offside_rule: OffsideRule,
     /// v11 quirk: effort rose once stamina was above effort_dec_thr, not effort_inc_thr.
     pub effort_inc_uses_dec_thr: bool,
-    /// A failed kick uses up the cycle's body command (v12+; not in v11).
-    pub failed_kick_uses_command: bool,
     /// Dash with a direction and side/back rates (v13+).
     pub dash_with_direction: bool,
     /// The clock advances by one in the cycle that leaves a stoppage (15.1+).
@@ -315,7 +313,6 @@ impl Rules {
             noise_model: NoiseModel::Polar,
             offside_rule: OffsideRule::PlaysBall,
             effort_inc_uses_dec_thr: false,
-            failed_kick_uses_command: true,
             dash_with_direction: true,
             clock_tick_leaving_stoppage: true,
             catch_ban_on_attempt: true,
@@ -334,7 +331,6 @@ impl Rules {
             noise_model: NoiseModel::Square,
             offside_rule: OffsideRule::ComesNear,
             effort_inc_uses_dec_thr: true,
-            failed_kick_uses_command: false,
             dash_with_direction: false,
             clock_tick_leaving_stoppage: false,
             catch_ban_on_attempt: false,
