@@ -266,6 +266,12 @@ fn parse_player(c: &mut Cur<'_>, f: &mut Frame, seen: &mut u32) -> R<()> {
                 let u = c.unum()?;
                 p.attention = Some(PlayerId { side: s, unum: u });
             }
+            // librcsc's converters write `(fl 1)` for `(f l 1)`.
+            b"fl" | b"fr" => {
+                let s = if tag == b"fl" { Side::Left } else { Side::Right };
+                let u = c.unum()?;
+                p.attention = Some(PlayerId { side: s, unum: u });
+            }
             b"c" => {
                 let mut v = [0u32; 12];
                 let mut k = 0;

@@ -1,1 +1,7 @@
-mod unit {}
+//! goalmine-log integration tests: real rcssserver logs, round trips, fuzzing.
+
+mod common;
+mod fuzz;
+mod pitfalls;
+mod real_logs;
+mod roundtrip;

@@ -1,0 +1,1 @@
+//! Spec 2.8 pitfalls.

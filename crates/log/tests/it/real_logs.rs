@@ -1,0 +1,110 @@
+//! Golden checks on every real log in shared/data/real-logs.
+
+use crate::common::{rcg, rcl, RCGS};
+use goalmine_core::{state, PlayMode};
+use goalmine_log::{align::rcg_kicks, align_kicks, Format};
+
+#[test]
+fn show_counts_and_scores() {
+    for &(rel, shows, score) in RCGS {
+        let Some(r) = rcg(rel) else { return };
+        assert_eq!(r.frames.len(), shows, "{rel}: show count");
+        if shows == 0 {
+            assert!(r.team_changes.is_empty() || r.final_score() == Some([0, 0]), "{rel}");
+            continue;
+        }
+        let goals = r.goals_from_playmodes();
+        let last = r.final_score().expect("a team line");
+        assert_eq!(last, goals, "{rel}: final team line vs goal play modes");
+        if !rel.contains("incomplete") {
+            assert_eq!(last, score, "{rel}: score in the file name");
+        }
+        // Every frame carries the score of the team lines before it.
+        assert_eq!(r.frames.last().unwrap().score, *r.team_changes.iter().rev().find(|t| t.time <= r.frames.last().unwrap().time).map(|t| &t.score).unwrap(), "{rel}");
+    }
+}
+
+#[test]
+fn formats_detected() {
+    let cases = [
+        ("rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz", Format::V6),
+        ("rcssserver-19/20261213192515-HELIOS_A_4-vs-HELIOS_B_3.rcg.gz", Format::V5),
+        ("rcssserver-19/20261213193640-HELIOS_A_1-vs-HELIOS_B_4.rcg.gz", Format::Json),
+        ("librcsc-converted/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.v3.rcg.gz", Format::V3),
+        ("librcsc-converted/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.v4.rcg.gz", Format::V4),
+    ];
+    for (rel, f) in cases {
+        let Some(r) = rcg(rel) else { return };
+        assert_eq!(r.format, f, "{rel}");
+        assert_eq!(r.header.player_types.len(), 18, "{rel}");
+        // v3 stores parameters as value x 65536.
+        let tol = if f == Format::V3 { 1e-4 } else { 0.0 };
+        assert!((r.header.server.player_decay - 0.4).abs() <= tol, "{rel}");
+        assert!((r.header.server.goal_width - 14.02).abs() <= tol, "{rel}");
+        if f != Format::V3 {
+            assert_eq!(r.header.server.ball_decay, 0.94, "{rel}");
+        }
+    }
+}
+
+#[test]
+fn penalty_shootout_score() {
+    let Some(r) = rcg("rcssserver-19/20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4.rcg.gz") else { return };
+    let t = r.team_changes.last().unwrap();
+    assert_eq!(t.penalty, Some([2, 2, 4, 0]));
+    assert_eq!(goalmine_log::name::score_part(t), "HELIOS_A_1_2-vs-HELIOS_B_1_4");
+    assert_eq!(r.frames.last().unwrap().penalty_score, Some([2, 4]));
+}
+
+#[test]
+fn json_stoppage_matches_counted_stoppage() {
+    // JSON records `stime`; text logs do not and we count repeats. Both must agree.
+    let Some(r) = rcg("rcssserver-19/20261213193640-HELIOS_A_1-vs-HELIOS_B_4.rcg.gz") else { return };
+    let mut last = None;
+    let mut n = 0;
+    for f in &r.frames {
+        n = if last == Some(f.time) { n + 1 } else { 0 };
+        last = Some(f.time);
+        assert_eq!(f.stoppage, n, "cycle {}", f.time);
+    }
+    assert!(r.frames.iter().any(|f| f.stoppage > 40));
+}
+
+const PAIRS: &[(&str, &str)] = &[
+    ("rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz", "rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcl.gz"),
+    ("rcssserver-19/20261213192515-HELIOS_A_4-vs-HELIOS_B_3.rcg.gz", "rcssserver-19/20261213192515-HELIOS_A_4-vs-HELIOS_B_3.rcl.gz"),
+    ("rcssserver-19/20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4.rcg.gz", "rcssserver-19/20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4.rcl.gz"),
+    ("rcssserver-19/20261213193738-HELIOS_A_7-vs-HELIOS_B_1.rcg.gz", "rcssserver-19/20261213193738-HELIOS_A_7-vs-HELIOS_B_1.rcl.gz"),
+    ("robocup-2018/20180611163218-HELIOS2017_0-vs-HillStone_0.rcg.gz", "robocup-2018/20180611163218-HELIOS2017_0-vs-HillStone_0.rcl.gz"),
+    ("robocup-2018/20180626110758-Alice_0-vs-HELIOS2017_0.rcg.gz", "robocup-2018/20180626110758-Alice_0-vs-HELIOS2017_0.rcl.gz"),
+    ("robocup-2018/20180629131934-Alice_0-vs-HELIOS2017_0.rcg.gz", "robocup-2018/20180629131934-Alice_0-vs-HELIOS2017_0.rcl.gz"),
+    ("robocup-2018/20180710133049-Ri-one2017_0-vs-Oxsy_0.rcg.gz", "robocup-2018/20180710133049-Ri-one2017_0-vs-Oxsy_0.rcl.gz"),
+    ("robocup-2018/20180720152819-Oxsy_0-vs-HELIOS2017_0.rcg.gz", "robocup-2018/20180720152819-Oxsy_0-vs-HELIOS2017_0.rcl.gz"),
+    ("robocup-2018/20220510175848-insiraNome_0-vs-insiraOutroNome_0.rcg", "robocup-2018/20220510175848-insiraNome_0-vs-insiraOutroNome_0.rcl"),
+];
+
+#[test]
+fn kicks_agree_with_rcl() {
+    for &(g, l) in PAIRS {
+        let (Some(r), Some(c)) = (rcg(g), rcl(l)) else { return };
+        let kicks = rcg_kicks(&r);
+        let m = align_kicks(&r, &c);
+        let matched = m.iter().filter(|k| k.rcl_index.is_some()).count();
+        let cmds: usize = goalmine_log::align::rcl_kicks(&r, &c).values().map(|v| v.len()).sum();
+        let faults: usize = r.frames.iter().flat_map(|f| f.players.iter()).filter(|p| p.has(state::KICK) && p.has(state::KICK_FAULT)).count();
+        let kick_counter: u32 = {
+            let last = r.frames.last().unwrap();
+            last.players.iter().map(|p| p.counters.kick).sum()
+        };
+        eprintln!("{g}: rcg kicks {} matched {matched} rcl kick cmds {cmds} faults {faults} counter {kick_counter}", kicks.len());
+        for k in m.iter().filter(|k| k.rcl_index.is_none()).take(3) {
+            eprintln!("  unmatched {:?} at {} mode {:?}", k.player, k.show_time, r.frames[k.frame_index].play_mode);
+        }
+        assert_eq!(matched, kicks.len(), "{g}: every successful rcg kick has its rcl command");
+        for k in &m {
+            let ct = k.command_time.unwrap();
+            assert!(ct + 1 == k.show_time || ct == k.show_time, "{g}: kick at {} from command at {ct}", k.show_time);
+        }
+        let _ = PlayMode::PlayOn;
+    }
+}

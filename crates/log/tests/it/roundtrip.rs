@@ -1,0 +1,1 @@
+//! write -> read round trips.
