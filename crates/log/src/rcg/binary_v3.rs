@@ -2,7 +2,7 @@
 //! (log-formats.md 2.6). Every Int32 is value x 65536; angles in radians.
 //!
 //! Decoded: SHOW (ball, 22 players, time), PM, TEAM, MSG, PT (id and the
-//! first 14 type fields), and the leading fields of PARAM (`server_params_t`)
+//! first 11 type fields, up to effort_min), and the leading fields of PARAM (`server_params_t`)
 //! up to `kick_rand` plus the ball block, whose order librcsc and the spec's
 //! sources agree on. The rest of PARAM and all of PPARAM are skipped: their
 //! layouts are not given by the spec. v3 records no tackle counter, no stamina
@@ -299,9 +299,8 @@ fn player_type(b: &[u8], ctx: &Ctx<'_>) -> goalmine_core::PlayerType {
     t.extra_stamina = v(8);
     t.effort_max = v(9);
     t.effort_min = v(10);
-    t.kick_power_rate = v(11);
-    t.foul_detect_probability = v(12);
-    t.catchable_area_l_stretch = v(13);
+    // The fields after effort_min are not at the next offsets in librcsc's
+    // files (checked against the text header); they keep the server defaults.
     t
 }
 

@@ -108,3 +108,58 @@ fn kicks_agree_with_rcl() {
         let _ = PlayMode::PlayOn;
     }
 }
+
+/// v3, v4 and v6 of match 20261213191635 give the same frames, to the
+/// precision each format keeps (v3: value x 65536, no tackle counter, no
+/// capacity, no focus, 16 state bits; v4: no capacity, no change_focus).
+#[test]
+fn v3_v4_v6_same_frames() {
+    let (Some(v6), Some(v4), Some(v3)) = (
+        rcg("rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz"),
+        rcg("librcsc-converted/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.v4.rcg.gz"),
+        rcg("librcsc-converted/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.v3.rcg.gz"),
+    ) else {
+        return;
+    };
+    assert_eq!(v6.frames.len(), v4.frames.len());
+    assert_eq!(v6.frames.len(), v3.frames.len());
+    // librcsc's converter stamps v4 playmode lines with the previous show's
+    // cycle (e.g. `(playmode 0 kick_off_l)`), so compare the mode sequence;
+    // the per-frame play modes below must still agree exactly.
+    let modes = |r: &goalmine_log::Rcg| r.playmodes.iter().map(|p| p.1).collect::<Vec<_>>();
+    assert_eq!(modes(&v6), modes(&v4));
+    assert_eq!(v6.playmodes.iter().map(|p| p.1).collect::<Vec<_>>(), v3.playmodes.iter().map(|p| p.1).collect::<Vec<_>>());
+    let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol;
+    for ((a, b), c) in v6.frames.iter().zip(&v4.frames).zip(&v3.frames) {
+        assert_eq!((a.time, a.stoppage, a.play_mode, a.score), (b.time, b.stoppage, b.play_mode, b.score));
+        assert_eq!((a.time, a.stoppage, a.play_mode, a.score), (c.time, c.stoppage, c.play_mode, c.score));
+        assert!(close(a.ball.pos.x, c.ball.pos.x, 1e-4) && close(a.ball.pos.y, c.ball.pos.y, 1e-4), "ball at {}", a.time);
+        assert!(close(a.ball.vel.x, c.ball.vel.x, 1e-4), "ball vx at {}", a.time);
+        // librcsc's v3 serializer writes the ball's vx into the vy slot too
+        // (checked on the raw bytes): the file has vy == vx, so vy is not compared.
+        assert_eq!(c.ball.vel.x, c.ball.vel.y);
+        for ((p, q), r) in a.players.iter().zip(&b.players).zip(&c.players) {
+            assert_eq!((p.state, p.player_type, p.pos, p.vel, p.body, p.neck), (q.state, q.player_type, q.pos, q.vel, q.body, q.neck), "v4 at {}", a.time);
+            assert_eq!((p.stamina, p.effort, p.recovery, p.attention), (q.stamina, q.effort, q.recovery, q.attention));
+            let mut cq = q.counters;
+            cq.change_focus = p.counters.change_focus;
+            assert_eq!(p.counters, cq);
+            assert_eq!(p.state & 0xffff, r.state, "v3 state at {}", a.time);
+            assert_eq!(p.player_type, r.player_type);
+            assert!(close(p.pos.x, r.pos.x, 1e-4) && close(p.pos.y, r.pos.y, 1e-4), "v3 pos at {}", a.time);
+            assert!(close(p.vel.x, r.vel.x, 1e-4) && close(p.stamina, r.stamina, 1e-2));
+            let dang = goalmine_core::normalize_deg(p.body - r.body).abs();
+            assert!(dang <= 2e-3, "v3 body {} vs {} at {}", p.body, r.body, a.time);
+            assert!((p.neck - r.neck).abs() <= 2e-3, "v3 neck {} vs {} at {}", p.neck, r.neck, a.time);
+            assert!((p.view_width - r.view_width).abs() <= 1e-2, "v3 view width {} vs {}", p.view_width, r.view_width);
+            let k = |x: &goalmine_core::Counters| (x.kick, x.dash, x.turn, x.say, x.turn_neck, x.catch, x.moves, x.change_view);
+            assert_eq!(k(&p.counters), k(&r.counters), "v3 counters at {}", a.time);
+        }
+    }
+    // v3 player types decode to the text values.
+    for (t6, t3) in v6.header.player_types.iter().zip(&v3.header.player_types) {
+        assert_eq!(t6.id, t3.id);
+        assert!(close(t6.player_decay, t3.player_decay, 1e-4) && close(t6.kickable_margin, t3.kickable_margin, 1e-4));
+        assert!(close(t6.effort_min, t3.effort_min, 1e-4) && close(t6.inertia_moment, t3.inertia_moment, 1e-4));
+    }
+}
