@@ -19,6 +19,7 @@ pub mod lab;
 pub mod movement;
 pub mod player_types;
 pub mod referee;
+pub mod scripted;
 pub mod stamina;
 mod step;
 pub mod trainer;

@@ -255,6 +255,11 @@ pub fn judge_after_move(world: &mut World, sink: &mut impl EventSink) {
     if world.play_mode == PlayMode::TimeOver || world.play_mode == PlayMode::BeforeKickOff {
         return;
     }
+    if world.play_mode.is_stoppage() {
+        // The ball is dead: only the clock (the restart) and the clearing run.
+        placement::enforce(world);
+        return;
+    }
     let stuck = touch::judge_stuck(world);
     if call_if(world, stuck, sink) {
         return;
