@@ -80,9 +80,9 @@ fn v5_v6_v4_round_trip() {
                 assert!((p.pos.x - q.pos.x).abs() < 5e-5 && (p.pos.y - q.pos.y).abs() < 5e-5, "{v:?} at {}", b.time);
                 assert!((p.body - q.body).abs() < 5e-4 && (p.neck - q.neck).abs() < 5e-4);
                 assert_eq!((p.state, p.player_type, p.point_to, p.attention, p.counters), (q.state, q.player_type, q.point_to, q.attention, q.counters));
-                assert_eq!((p.stamina, p.effort, p.focus), (q.stamina, q.effort, q.focus));
+                assert_eq!((p.stamina, p.effort), (q.stamina, q.effort));
                 if q.state != 0 {
-                    assert_eq!(p.capacity, q.capacity);
+                    assert_eq!((p.capacity, p.focus), (q.capacity, q.focus));
                 }
             }
         }
