@@ -1,0 +1,74 @@
+//! One map from Rust errors to the Python classes declared once in
+//! `goalmine.errors` (root `GoalmineError`, each with a stable `.kind`).
+
+use goalmine_core::ParamError;
+use goalmine_engine::EngineError;
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyType};
+
+/// Everything the bindings can refuse.
+#[derive(Debug)]
+pub enum Error {
+    Param(ParamError),
+    Engine(EngineError),
+    /// A string argument that is not one of the allowed values.
+    Choice { arg: &'static str, found: String, expected: &'static [&'static str] },
+}
+
+impl From<ParamError> for Error {
+    fn from(e: ParamError) -> Self {
+        Error::Param(e)
+    }
+}
+
+impl From<EngineError> for Error {
+    fn from(e: EngineError) -> Self {
+        match e {
+            EngineError::Param(p) => Error::Param(p),
+            other => Error::Engine(other),
+        }
+    }
+}
+
+impl Error {
+    /// The `goalmine.errors` class, the stable kind slug and the message.
+    fn parts(&self) -> (&'static str, &'static str, String) {
+        match self {
+            Error::Param(e) => ("ParamError", e.kind(), e.to_string()),
+            Error::Engine(e) => ("EngineError", e.kind(), e.to_string()),
+            Error::Choice { arg, found, expected } => (
+                "ParamError",
+                "invalid_choice",
+                format!("{arg}: `{found}` is not one of {}", expected.join(", ")),
+            ),
+        }
+    }
+}
+
+static PARAM_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+static ENGINE_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+
+fn class<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bound<'py, PyType>> {
+    let cell = match name {
+        "ParamError" => &PARAM_ERROR,
+        _ => &ENGINE_ERROR,
+    };
+    cell.import(py, "goalmine.errors", name)
+}
+
+impl From<Error> for PyErr {
+    fn from(err: Error) -> PyErr {
+        let (name, kind, message) = err.parts();
+        Python::attach(|py| {
+            let build = || -> PyResult<PyErr> {
+                let kwargs = PyDict::new(py);
+                kwargs.set_item("kind", kind)?;
+                let value = class(py, name)?.call((message.as_str(),), Some(&kwargs))?;
+                Ok(PyErr::from_value(value))
+            };
+            build().unwrap_or_else(|e| PyRuntimeError::new_err(format!("{kind}: {message} (goalmine.errors: {e})")))
+        })
+    }
+}

@@ -1,0 +1,96 @@
+"""The ``goalmine`` command line (typer + rich)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated, TypeVar
+
+import typer
+from rich.console import Console
+from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from goalmine import _core
+from goalmine.errors import GoalmineError
+from goalmine.physics import DEFAULT_DISTANCES, KickSource, kick_noise, plot_kick_noise
+
+app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D.", no_args_is_help=True,
+                  add_completion=False, pretty_exceptions_enable=False)
+physics = typer.Typer(help="Physics reports from goalmine's rcssserver-faithful engine.", no_args_is_help=True)
+app.add_typer(physics, name="physics")
+
+out = Console()
+err = Console(stderr=True)
+T = TypeVar("T")
+
+
+@contextmanager
+def _step(text: str) -> Iterator[None]:
+    """A spinner with elapsed time on stderr while a long step runs."""
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                  console=err, transient=True) as progress:
+        progress.add_task(text, total=None)
+        yield
+
+
+def _run(fn: Callable[[], T]) -> T:
+    """Runs ``fn``; a goalmine error becomes a one-line message and exit code 2."""
+    try:
+        return fn()
+    except GoalmineError as e:
+        err.print(f"[bold red]error[/] ({e.kind}): {e}", highlight=False)
+        raise typer.Exit(code=2) from None
+
+
+@app.command()
+def version() -> None:
+    """Print goalmine's version and how the Rust core was built."""
+    out.print(f"goalmine {_core.__version__} ({_core.build_profile()} build)", highlight=False)
+
+
+@physics.command("kick-noise")
+def kick_noise_cmd(
+    profile: Annotated[str, typer.Option(help=f"Parameter profile: {', '.join(_core.profile_names())}.")] = "v19",
+    trials: Annotated[int, typer.Option(min=2, help="Number of kicks.")] = 2000,
+    seed: Annotated[int, typer.Option(min=0, help="Seed of the engine's RNG (same seed, same numbers).")] = 1,
+    source: Annotated[str, typer.Option(
+        help="kick: a real (kick 100 0), kick and ball noise; trainer: ball velocity set, ball noise only.")] = "kick",
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON instead of a table.")] = False,
+    plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of the curves to this file.")] = None,
+) -> None:
+    """Lateral spread of a full kick at 5..40 m: engine std vs Kok's sigma(d) and the refit."""
+    with _step(f"kicking {trials} balls ({profile}, {source})"):
+        report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, _source(source)))
+    if plot is not None:
+        with _step(f"plotting to {plot}"):
+            plot_kick_noise([report], plot)
+    if as_json:
+        typer.echo(json.dumps(report.to_dict()))
+    else:
+        table = Table(title=f"kick noise, profile {report.profile}, {report.trials} trials, source {report.source}")
+        for col in ("d (m)", "engine std (m)", "Kok sigma (m)", "refit (m)", "reached"):
+            table.add_column(col, justify="right")
+        for d, s, k, f, n in zip(report.distances, report.std, report.kok, report.refit(), report.reached):
+            table.add_row(f"{d:g}", f"{s:.3f}", f"{k:.3f}", f"{f:.3f}", str(n))
+        out.print(table)
+        out.print(f"refit: sigma(d) = -{report.fit_a:.4f} ln(1 - d/{report.d_max:.2f})   (Kok: A = 1.88, D_max = 45)",
+                  highlight=False)
+    if plot is not None:
+        err.print(f"wrote {plot}", highlight=False)
+
+
+def _source(text: str) -> KickSource:
+    # Validation happens in Rust (one error path); this only narrows the type.
+    return "trainer" if text == "trainer" else "kick" if text == "kick" else text  # type: ignore[return-value]
+
+
+def main() -> None:
+    """Entry point of the ``goalmine`` console script."""
+    app()
+
+
+if __name__ == "__main__":
+    main()
