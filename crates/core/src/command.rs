@@ -58,7 +58,7 @@ impl fmt::Display for BodyCommand {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use crate::params::format_float as n;
         match *self {
-            BodyCommand::Dash { power, dir } if dir == 0.0 => write!(f, "(dash {})", n(power)),
+            BodyCommand::Dash { power, dir: 0.0 } => write!(f, "(dash {})", n(power)),
             BodyCommand::Dash { power, dir } => write!(f, "(dash {} {})", n(power), n(dir)),
             BodyCommand::DashBipedal { left, right } => {
                 write!(f, "(dash (l {} {}) (r {} {}))", n(left.0), n(left.1), n(right.0), n(right.1))

@@ -96,9 +96,9 @@ pub fn resolve_collisions(world: &mut World, play_on: bool, holder: Option<usize
             world.ball.pos = sum[22] / count[22] as f64;
         }
     }
-    for i in 0..n {
+    for (i, p) in world.players.iter_mut().enumerate() {
         if collided[i] && holder != Some(i) {
-            world.players[i].vel *= -0.1;
+            p.vel *= -0.1;
         }
     }
     if collided[22] && play_on {

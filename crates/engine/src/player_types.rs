@@ -80,7 +80,7 @@ mod tests {
             assert!((0.4..=0.6).contains(&t.effort_min));
             assert!((1.0..=1.3).contains(&t.catchable_area_l_stretch));
             let reach = t.reachable_speed(&p.server);
-            assert!(reach >= 0.75 - 1e-9 && reach <= 1.05 + 1e-9, "reach {reach}");
+            assert!((0.75 - 1e-9..=1.05 + 1e-9).contains(&reach), "reach {reach}");
         }
     }
 

@@ -50,7 +50,7 @@ pub fn scripted_commands(world: &World, out: &mut [ClientCommand; 22]) {
                 Some(BodyCommand::Dash { power: 100.0, dir: 0.0 })
             }
         } else if phase < 12 {
-            Some(BodyCommand::Dash { power: 40.0, dir: if phase % 2 == 0 { 0.0 } else { 90.0 } })
+            Some(BodyCommand::Dash { power: 40.0, dir: if phase.is_multiple_of(2) { 0.0 } else { 90.0 } })
         } else if phase < 14 {
             Some(BodyCommand::Turn { moment: 30.0 })
         } else {

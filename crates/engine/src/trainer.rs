@@ -28,6 +28,8 @@ pub fn place_player(world: &mut World, id: PlayerId, pos: Vec2, vel: Vec2, body_
 
 /// Changes the play mode as the trainer's `change_mode` does.
 pub fn change_mode(world: &mut World, mode: PlayMode, sink: &mut impl EventSink) {
+    // Play started by the trainer is in the first half.
+    world.referee.half = world.referee.half.max(1);
     referee::apply_call(world, Call::new(mode), sink);
 }
 

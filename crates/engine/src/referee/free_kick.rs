@@ -35,14 +35,12 @@ pub fn judge_touch(world: &mut World, i: usize, touch: Touch) -> Option<Call> {
     }
     if mode == PlayMode::PlayOn {
         match world.referee.free_kick_taker {
-            Some((t, dashed)) if t == i && is_kick => {
-                if dashed && world.profile.server.free_kick_faults {
-                    world.referee.free_kick_taker = None;
-                    let at = world.ball.pos;
-                    return Some(
-                        Call::at(PlayMode::free_kick_fault(id.side), at).then(PlayMode::free_kick(id.side.opponent()), Some(at)),
-                    );
-                }
+            Some((t, true)) if t == i && is_kick && world.profile.server.free_kick_faults => {
+                world.referee.free_kick_taker = None;
+                let at = world.ball.pos;
+                return Some(
+                    Call::at(PlayMode::free_kick_fault(id.side), at).then(PlayMode::free_kick(id.side.opponent()), Some(at)),
+                );
             }
             Some((t, _)) if t != i => world.referee.free_kick_taker = None,
             _ => {}
@@ -69,7 +67,7 @@ pub fn judge(world: &mut World) -> Option<Call> {
     }
     let timed = mode.is_free_kick_like() && !matches!(mode, PlayMode::KickOffL | PlayMode::KickOffR);
     let sp = &world.profile.server;
-    if timed && sp.drop_ball_time > 0 && world.referee.mode_steps >= sp.drop_ball_time as u32 {
+    if timed && sp.drop_ball_time > 0 && world.referee.mode_steps + 1 >= sp.drop_ball_time as u32 {
         return Some(touch::drop_ball(world.ball.pos));
     }
     None

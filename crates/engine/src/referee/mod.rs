@@ -120,15 +120,10 @@ pub fn apply_call(world: &mut World, call: Call, sink: &mut impl EventSink) {
     if !call.mode.is_free_kick_like() && call.mode != PlayMode::PlayOn {
         world.referee.free_kick_taker = None;
     }
-    if call.mode != PlayMode::free_kick(Side::Left) && call.mode != PlayMode::free_kick(Side::Right) {
-        if world.referee.holder.is_some() && call.mode != PlayMode::PlayOn {
-            // A held ball is released by any restart other than the goalie's own free kick.
-            if !call.mode.is_stoppage() {
-                world.referee.holder = None;
-            }
-        }
-    }
-    if call.mode.is_stoppage() {
+    // A held ball is released by any mode other than the goalie's own free kick
+    // (and play_on, which the goalie's kick starts).
+    let keeps_holder = call.mode == PlayMode::PlayOn || call.mode == PlayMode::free_kick(Side::Left) || call.mode == PlayMode::free_kick(Side::Right);
+    if !keeps_holder {
         world.referee.holder = None;
     }
     let goal_total = match call.mode {

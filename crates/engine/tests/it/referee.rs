@@ -1,0 +1,269 @@
+//! rcss-physics.md 12, items 12-15, and section 9: the referee's decisions
+//! in constructed situations.
+
+use crate::support::*;
+use goalmine_core::{BodyCommand, ClientCommand, PlayMode, Profile, Vec2};
+use goalmine_engine::{step, trainer, Event, Recorder, World};
+
+fn ball_only(profile: Profile, ball: Vec2, vel: Vec2) -> World {
+    // Two far-away players so that the teams exist.
+    let mut w = world_with(profile, &[(pid(L, 1), Vec2::new(-50.0, -30.0), 0.0), (pid(R, 1), Vec2::new(50.0, -30.0), 180.0)]);
+    trainer::place_ball(&mut w, ball, vel);
+    w
+}
+
+#[test]
+fn item_12_ball_hits_a_stationary_player() {
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 2), Vec2::new(0.0, 0.0), 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(-1.2, 0.0), Vec2::new(1.0, 0.0));
+    let mut rec = Recorder::default();
+    idle(&mut w, 1, &mut rec);
+    let p = w.player(pid(L, 2));
+    assert!(close(w.ball.pos.dist(p.pos), 0.385, 1e-8), "separated to 0.385 + eps: {}", w.ball.pos.dist(p.pos));
+    // Ball velocity after the move is 0.94 (decayed), then * -0.1.
+    assert!(close(w.ball.vel.x, -0.094, 1e-12), "{:?}", w.ball.vel);
+    assert!(close(p.vel.x, 0.0, 1e-12));
+    // The midpoint was kept: ball moved to -0.2 overlapping; both pushed symmetrically.
+    assert!(close((w.ball.pos.x + p.pos.x) / 2.0, (-0.2 + 0.0) / 2.0, 1e-9));
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::BallCollision { .. })));
+}
+
+#[test]
+fn item_13_goal_between_posts_post_hit_and_wide() {
+    // Between the posts: goal for the left team (ball into the right goal).
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(51.0, 6.9), Vec2::new(2.0, 0.0));
+    idle(&mut w, 1, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::GoalL);
+    assert_eq!(w.score, [1, 0]);
+    // Inside 6.925 never touches a post: goal.
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(-51.0, -6.92), Vec2::new(-2.0, 0.0));
+    idle(&mut w, 1, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::GoalR);
+    // A post-centre hit at y = 7.07 reflects: no goal, ball comes back.
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(51.0, 7.07), Vec2::new(2.0, 0.0));
+    idle(&mut w, 1, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::PlayOn);
+    assert!(w.ball.vel.x < 0.0);
+    // Wide (|y| > 7.07 + 0.145): goal kick for the defenders.
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(51.0, 8.0), Vec2::new(2.0, 0.0));
+    idle(&mut w, 1, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::GoalKickR);
+}
+
+#[test]
+fn item_14_corner_or_goal_kick_by_last_toucher_and_kick_in() {
+    // Last touched by the right team (the defenders of x > 0): corner for the left team.
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(R, 4), Vec2::new(50.0, 15.0), 0.0), (pid(L, 9), Vec2::new(0.0, 0.0), 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(50.5, 15.0), Vec2::ZERO);
+    step_with(&mut w, &[(pid(R, 4), BodyCommand::Kick { power: 100.0, dir: 0.0 })], &mut Recorder::default());
+    idle(&mut w, 2, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::CornerKickL);
+    assert!(close(w.ball.pos.x, 51.5, 1e-12) && close(w.ball.pos.y, 33.0, 1e-12), "{:?}", w.ball.pos);
+    // Last touched by the attackers: goal kick at (47, +-9.16) on the ball's side.
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 9), Vec2::new(50.0, -15.0), 0.0), (pid(R, 4), Vec2::new(0.0, 0.0), 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(50.5, -15.0), Vec2::ZERO);
+    step_with(&mut w, &[(pid(L, 9), BodyCommand::Kick { power: 100.0, dir: 0.0 })], &mut Recorder::default());
+    idle(&mut w, 2, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::GoalKickR);
+    assert!(close(w.ball.pos.x, 47.0, 1e-12) && close(w.ball.pos.y, -9.16, 1e-12));
+    // Over the touch line: kick-in for the other team at the clamped point.
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 9), Vec2::new(10.0, 32.5), 90.0), (pid(R, 4), Vec2::new(0.0, 0.0), 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(10.0, 33.0), Vec2::ZERO);
+    step_with(&mut w, &[(pid(L, 9), BodyCommand::Kick { power: 50.0, dir: 0.0 })], &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::KickInR);
+    assert!(close(w.ball.pos.y, 34.0, 1e-12) && close(w.ball.pos.x, 10.0, 1e-12));
+}
+
+#[test]
+fn item_15_goal_waits_50_steps_then_kick_off_for_the_conceding_side() {
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(51.0, 0.0), Vec2::new(2.0, 0.0));
+    let mut rec = Recorder::with_frames();
+    idle(&mut w, 60, &mut rec);
+    let goal_time = rec.frames[0].time;
+    let frozen = rec.frames.iter().filter(|f| f.time == goal_time).count();
+    assert_eq!(frozen, 51, "the goal cycle is shown 51 times, as in real logs");
+    let ko = rec.frames.iter().find(|f| f.play_mode == PlayMode::KickOffR).unwrap();
+    assert_eq!(ko.time, goal_time + 1);
+    assert_eq!(ko.ball.pos, Vec2::ZERO);
+    // During the stoppage the ball stays frozen in the goal.
+    assert!(rec.frames[1..50].iter().all(|f| f.ball.pos == rec.frames[1].ball.pos && f.ball.vel == Vec2::ZERO));
+}
+
+#[test]
+fn item_15_free_kick_not_taken_in_time_is_a_drop_ball() {
+    for (profile, wait) in [(Profile::v19(), 100), (Profile::v11(), 200)] {
+        let mut w = ball_only(quiet(profile), Vec2::new(10.0, 10.0), Vec2::ZERO);
+        trainer::change_mode(&mut w, PlayMode::FreeKickL, &mut ());
+        let mut rec = Recorder::default();
+        idle(&mut w, wait - 1, &mut rec);
+        assert_eq!(w.play_mode, PlayMode::FreeKickL);
+        idle(&mut w, 1, &mut rec);
+        assert_eq!(w.play_mode, PlayMode::PlayOn, "after the drop ball");
+        let drops = rec.events.iter().filter(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::PlayMode(PlayMode::DropBall, _)))).count();
+        assert_eq!(drops, 1);
+    }
+}
+
+#[test]
+fn drop_ball_inside_a_penalty_area_moves_to_its_corner() {
+    let call = goalmine_engine::referee::touch::drop_ball(Vec2::new(45.0, 3.0));
+    assert_eq!(call.ball, Some(Vec2::new(36.0, 20.16)));
+}
+
+/// A left attacker beyond the second-last defender when a teammate passes.
+fn offside_setup(profile: Profile) -> World {
+    let mut w = world_with(
+        quiet(profile),
+        &[
+            (pid(L, 7), Vec2::new(10.0, 0.0), 0.0),
+            (pid(L, 9), Vec2::new(30.0, 0.0), 0.0),
+            (pid(R, 1), Vec2::new(50.0, 0.0), 180.0),
+            (pid(R, 2), Vec2::new(20.0, 10.0), 180.0),
+        ],
+    );
+    trainer::place_ball(&mut w, Vec2::new(10.5, 0.0), Vec2::ZERO);
+    w
+}
+
+#[test]
+fn offside_candidate_is_called_when_it_plays_the_ball() {
+    let mut w = offside_setup(Profile::v19());
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Kick { power: 90.0, dir: 0.0 })], &mut Recorder::default());
+    // Line = max(second-last defender 20, ball 10.5, 0) = 20; l9 at 30 is a candidate.
+    assert_eq!(w.referee.is_candidate(pid(L, 9).index()), Some(Vec2::new(20.0, 0.0)));
+    assert!(w.referee.is_candidate(pid(L, 7).index()).is_none());
+    let mut rec = Recorder::default();
+    for _ in 0..20 {
+        if w.play_mode != PlayMode::PlayOn {
+            break;
+        }
+        let near = w.ball.pos.dist(w.player(pid(L, 9)).pos) < 1.0;
+        let cmd = if near { BodyCommand::Kick { power: 50.0, dir: 0.0 } } else { BodyCommand::Turn { moment: 0.0 } };
+        step_with(&mut w, &[(pid(L, 9), cmd)], &mut rec);
+    }
+    assert_eq!(w.play_mode, PlayMode::OffsideL);
+    idle(&mut w, 31, &mut rec);
+    assert_eq!(w.play_mode, PlayMode::FreeKickR);
+    assert!(close(w.ball.pos.x, 20.0, 1e-9), "free kick at the mark: {:?}", w.ball.pos);
+}
+
+#[test]
+fn onside_player_behind_the_line_is_not_a_candidate() {
+    let mut w = offside_setup(Profile::v19());
+    trainer::place_player(&mut w, pid(L, 9), Vec2::new(19.0, 0.0), Vec2::ZERO, 0.0);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Kick { power: 90.0, dir: 0.0 })], &mut Recorder::default());
+    assert!(w.referee.offside_marks.iter().all(|m| m.is_none()));
+}
+
+#[test]
+fn v11_offside_is_called_when_a_candidate_comes_near() {
+    let mut w = offside_setup(Profile::v11());
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Kick { power: 90.0, dir: 0.0 })], &mut Recorder::default());
+    let mut n = 0;
+    while w.play_mode == PlayMode::PlayOn && n < 20 {
+        idle(&mut w, 1, &mut Recorder::default());
+        n += 1;
+    }
+    assert_eq!(w.play_mode, PlayMode::OffsideL, "called without the candidate kicking");
+}
+
+#[test]
+fn back_pass_to_the_goalie_is_an_indirect_free_kick() {
+    let mut w = world_with(
+        quiet(Profile::v19()),
+        &[(pid(L, 1), Vec2::new(-50.0, 0.0), 0.0), (pid(L, 4), Vec2::new(-40.0, 0.0), 180.0), (pid(R, 9), Vec2::new(0.0, 20.0), 0.0)],
+    );
+    trainer::place_ball(&mut w, Vec2::new(-40.385, 0.0), Vec2::ZERO);
+    step_with(&mut w, &[(pid(L, 4), BodyCommand::Kick { power: 30.0, dir: 0.0 })], &mut Recorder::default());
+    let mut rec = Recorder::default();
+    for _ in 0..40 {
+        let g = w.player(pid(L, 1));
+        if w.ball.pos.dist(g.pos) < 1.0 {
+            step_with(&mut w, &[(pid(L, 1), BodyCommand::Catch { dir: 0.0 })], &mut rec);
+            break;
+        }
+        idle(&mut w, 1, &mut rec);
+    }
+    assert_eq!(w.play_mode, PlayMode::BackPassL);
+    assert!(w.to_frame().player(pid(L, 1)).has(goalmine_core::state::BACK_PASS));
+    idle(&mut w, 31, &mut rec);
+    assert_eq!(w.play_mode, PlayMode::IndFreeKickR);
+    // Out of the goal area.
+    assert!(w.ball.pos.x >= -47.0 - 1e-9 || w.ball.pos.y.abs() > 9.16);
+}
+
+#[test]
+fn free_kick_fault_when_the_taker_dashes_and_kicks_again() {
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 7), Vec2::new(0.0, 0.0), 0.0), (pid(R, 9), Vec2::new(30.0, 20.0), 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(0.4, 0.0), Vec2::ZERO);
+    trainer::change_mode(&mut w, PlayMode::FreeKickL, &mut ());
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Kick { power: 10.0, dir: 0.0 })], &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::PlayOn);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Dash { power: 60.0, dir: 0.0 })], &mut Recorder::default());
+    for _ in 0..5 {
+        let cmd = if w.ball.pos.dist(w.player(pid(L, 7)).pos) < 1.0 { BodyCommand::Kick { power: 10.0, dir: 0.0 } } else { BodyCommand::Dash { power: 60.0, dir: 0.0 } };
+        step_with(&mut w, &[(pid(L, 7), cmd)], &mut Recorder::default());
+        if w.play_mode != PlayMode::PlayOn {
+            break;
+        }
+    }
+    assert_eq!(w.play_mode, PlayMode::FreeKickFaultL);
+}
+
+#[test]
+fn kick_off_and_free_kick_keep_opponents_away() {
+    let mut w = World::new(Profile::v19(), 3).unwrap();
+    w.connect_all();
+    for i in 0..22 {
+        let id = goalmine_core::PlayerId::from_index(i);
+        trainer::place_player(&mut w, id, Vec2::new(id.side.sign() * 2.0, i as f64 - 11.0), Vec2::ZERO, 0.0);
+    }
+    trainer::start(&mut w, &mut ());
+    assert_eq!(w.play_mode, PlayMode::KickOffL);
+    for p in &w.players {
+        let own = -p.id.side.sign();
+        assert!(p.pos.x * own >= -1e-9, "everyone in its own half: {:?} {:?}", p.id, p.pos);
+        if p.id.side == R {
+            assert!(p.pos.norm() >= 9.15 + 0.3 - 1e-9, "defenders out of the circle");
+        }
+    }
+}
+
+#[test]
+fn half_time_full_time_and_the_clock() {
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::new(0.0, 0.0), Vec2::ZERO);
+    // Keep the ball from getting stuck: nobody moves it, so put timing first.
+    w.profile.server.ball_stuck_area = -1.0;
+    w.referee.half = 1;
+    let mut rec = Recorder::default();
+    let cmds = [ClientCommand::NONE; 22];
+    while w.time < 3000 {
+        step(&mut w, &cmds, &mut rec);
+    }
+    assert_eq!(w.play_mode, PlayMode::BeforeKickOff);
+    trainer::start(&mut w, &mut rec);
+    assert_eq!(w.play_mode, PlayMode::KickOffR, "the right team kicks off the second half");
+    trainer::change_mode(&mut w, PlayMode::PlayOn, &mut rec);
+    while w.play_mode != PlayMode::TimeOver {
+        step(&mut w, &cmds, &mut rec);
+    }
+    assert_eq!(w.time, 6000);
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::TimeUp))));
+}
+
+#[test]
+fn extra_time_when_level_and_enabled() {
+    let mut w = ball_only(quiet(Profile::v19().with_extra_time(2, false)), Vec2::ZERO, Vec2::ZERO);
+    w.profile.server.ball_stuck_area = -1.0;
+    w.referee.half = 2;
+    w.time = 5990;
+    idle(&mut w, 10, &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::BeforeKickOff);
+    trainer::start(&mut w, &mut ());
+    assert_eq!(w.play_mode, PlayMode::KickOffL);
+    trainer::change_mode(&mut w, PlayMode::PlayOn, &mut ());
+    while w.play_mode == PlayMode::PlayOn {
+        idle(&mut w, 1, &mut Recorder::default());
+    }
+    assert_eq!(w.time, 7000, "an extra half lasts extra_half_time = 1000 cycles");
+}
