@@ -267,3 +267,55 @@ fn extra_time_when_level_and_enabled() {
     }
     assert_eq!(w.time, 7000, "an extra half lasts extra_half_time = 1000 cycles");
 }
+
+fn foul_setup() -> World {
+    // l7 tackles r5, who has the ball at its feet between them.
+    let mut w = world_with(
+        quiet(Profile::v19()),
+        &[(pid(L, 7), Vec2::new(0.0, 0.0), 0.0), (pid(R, 5), Vec2::new(0.7, 0.0), 0.0), (pid(R, 1), Vec2::new(50.0, 0.0), 180.0)],
+    );
+    w.player_types[0].foul_detect_probability = 1.0;
+    trainer::place_ball(&mut w, Vec2::new(1.2, 0.0), Vec2::ZERO);
+    w
+}
+
+#[test]
+fn intentional_foul_freezes_the_victim_and_gives_a_free_kick() {
+    let mut w = foul_setup();
+    let mut rec = Recorder::default();
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: true })], &mut rec);
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Tackle { success: true, foul: true, .. })));
+    assert_eq!(w.play_mode, PlayMode::FoulChargeL);
+    let victim = w.player(pid(R, 5));
+    assert!(victim.foul_cycles > 0 && w.to_frame().player(pid(R, 5)).has(goalmine_core::state::FOUL_CHARGED));
+    // A frozen player's commands are ignored.
+    let before = w.player(pid(R, 5)).body;
+    step_with(&mut w, &[(pid(R, 5), BodyCommand::Turn { moment: 90.0 })], &mut rec);
+    assert_eq!(w.player(pid(R, 5)).body, before);
+    // Not dashing: no card.
+    assert!(!w.player(pid(L, 7)).yellow_card);
+    idle(&mut w, 31, &mut rec);
+    assert_eq!(w.play_mode, PlayMode::FreeKickR);
+}
+
+#[test]
+fn plain_tackle_on_a_standing_player_is_no_foul() {
+    let mut w = foul_setup();
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: false })], &mut Recorder::default());
+    assert_eq!(w.play_mode, PlayMode::PlayOn);
+    assert_eq!(w.player(pid(L, 7)).tackle_cycles, 9, "frozen for tackle_cycles, counted down once");
+    assert!(w.player(pid(R, 5)).foul_cycles == 0);
+}
+
+#[test]
+fn tackle_behind_always_fails_in_v19() {
+    // tackle_back_dist = 0: a ball behind the player can never be tackled.
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 7), Vec2::ZERO, 0.0)]);
+    trainer::place_ball(&mut w, Vec2::new(-0.5, 0.0), Vec2::ZERO);
+    for _ in 0..20 {
+        w.player_mut(pid(L, 7)).tackle_cycles = 0;
+        let mut rec = Recorder::default();
+        step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: false })], &mut rec);
+        assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Tackle { success: false, .. })));
+    }
+}
