@@ -29,7 +29,10 @@ T = TypeVar("T")
 
 @contextmanager
 def _step(text: str) -> Iterator[None]:
-    """A spinner with elapsed time on stderr while a long step runs."""
+    """A spinner with elapsed time on stderr while a long step runs (terminals only)."""
+    if not err.is_terminal:
+        yield
+        return
     with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
                   console=err, transient=True) as progress:
         progress.add_task(text, total=None)

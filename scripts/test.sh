@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs goalmine with its test extras (editable, release build) and runs every
+# test: crate boundaries, Rust (cargo test), the stubs and types (mypy), Python (pytest).
+source "$(dirname "${BASH_SOURCE[0]}")/_env.sh"
+
+echo "==> pip install -e .[test]"
+python -m pip install --quiet -e '.[test]'
+
+echo "==> crate boundaries"
+bash scripts/check_boundaries.sh
+
+echo "==> cargo test (all crates but the cdylib goalmine-py, which cannot link a test binary)"
+cargo test --workspace --exclude goalmine-py
+
+echo "==> stubs and types"
+python -m mypy.stubtest goalmine._core
+python -m mypy
+
+echo "==> pytest"
+python -m pytest "$@"
