@@ -5,13 +5,21 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 if [[ -z "${VIRTUAL_ENV:-}" && -z "${CONDA_PREFIX:-}" ]]; then
-    if [[ ! -x .venv/bin/python ]]; then
+    if [[ ! -x .venv/bin/pip ]]; then
         py="${GOALMINE_PYTHON:-$(command -v python3.11 || command -v python3)}"
         echo "==> creating .venv with $py"
-        "$py" -m venv .venv
+        if ! "$py" -m venv .venv; then
+            # e.g. Debian without python3-venv: install into the current interpreter instead
+            echo "==> could not create .venv; using $py directly" >&2
+            rm -rf .venv
+        fi
     fi
-    # shellcheck disable=SC1091
-    source .venv/bin/activate
+    if [[ -x .venv/bin/pip ]]; then
+        # shellcheck disable=SC1091
+        source .venv/bin/activate
+    else
+        python() { "${py:-python3}" "$@"; }
+    fi
 fi
 
 python - <<'PY'

@@ -6,7 +6,7 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, TypeVar
+from typing import Annotated, TypeVar, cast
 
 import typer
 from rich.console import Console
@@ -66,7 +66,7 @@ def kick_noise_cmd(
 ) -> None:
     """Lateral spread of a full kick at 5..40 m: engine std vs Kok's sigma(d) and the refit."""
     with _step(f"kicking {trials} balls ({profile}, {source})"):
-        report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, _source(source)))
+        report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, cast(KickSource, source)  # validated in Rust: one error path))
     if plot is not None:
         with _step(f"plotting to {plot}"):
             plot_kick_noise([report], plot)
@@ -83,11 +83,6 @@ def kick_noise_cmd(
                   highlight=False)
     if plot is not None:
         err.print(f"wrote {plot}", highlight=False)
-
-
-def _source(text: str) -> KickSource:
-    # Validation happens in Rust (one error path); this only narrows the type.
-    return "trainer" if text == "trainer" else "kick" if text == "kick" else text  # type: ignore[return-value]
 
 
 def main() -> None:
