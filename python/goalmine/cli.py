@@ -66,7 +66,8 @@ def kick_noise_cmd(
 ) -> None:
     """Lateral spread of a full kick at 5..40 m: engine std vs Kok's sigma(d) and the refit."""
     with _step(f"kicking {trials} balls ({profile}, {source})"):
-        report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, cast(KickSource, source)  # validated in Rust: one error path))
+        # `source` is validated in Rust, so that there is one error path; cast only narrows the type.
+        report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, cast(KickSource, source)))
     if plot is not None:
         with _step(f"plotting to {plot}"):
             plot_kick_noise([report], plot)
