@@ -7,6 +7,7 @@
 //!   [`RclWriter`].
 //! * [`align_kicks`]: which rcl kick command made each rcg kick.
 //! * [`log_file_name`]: rcssserver's file naming.
+//! * [`LogRecorder`]: records a running match as rcg + rcl, as the server does.
 //!
 //! Gzip is detected by content. Errors are [`LogError`] with a [`Location`];
 //! lenient reads turn malformed records into [`Warning`]s.
@@ -18,10 +19,12 @@ pub mod name;
 mod num;
 pub mod rcg;
 pub mod rcl;
+pub mod record;
 
 pub use align::{align_kicks, KickMatch};
 pub use error::{Location, LogError, Warning};
 pub use input::Source;
 pub use name::log_file_name;
+pub use record::{LogRecorder, RecordOptions, RecordedFiles};
 pub use rcg::{read_rcg, read_rcg_with, Format, Header, Message, Rcg, RcgReader, RcgWriter, ReadOptions, Record, TeamRecord, WriteVersion};
 pub use rcl::{read_rcl, read_rcl_with, Rcl, RclEntry, RclEvent, RclReader, RclWriter, Sender, Command};
