@@ -46,7 +46,7 @@ pub fn start_half(world: &mut World) -> Call {
 
 pub fn judge(world: &mut World, sink: &mut impl EventSink) -> Option<Call> {
     let mode = world.play_mode;
-    if mode == PlayMode::TimeOver {
+    if mode == PlayMode::TimeOver || super::penalty::in_shoot_out(mode) {
         return None;
     }
     if mode == PlayMode::BeforeKickOff {
@@ -94,7 +94,11 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) -> Option<Call> {
         return Some(Call::at(PlayMode::BeforeKickOff, Vec2::ZERO));
     }
     debug_assert!(last_normal || last_extra || half > normal + extra);
-    // Penalty shoot-outs are not simulated: the match ends level (see README).
+    // Level after the last half: the penalty shoot-out (PenaltyRef).
+    if sp.penalty_shoot_outs && level && !world.referee.penalty.started {
+        super::penalty::start(world, sink);
+        return None;
+    }
     sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::TimeUp));
     Some(Call::new(PlayMode::TimeOver))
 }

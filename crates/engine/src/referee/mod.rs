@@ -10,6 +10,7 @@ pub mod clock;
 pub mod foul;
 pub mod free_kick;
 pub mod offside;
+pub mod penalty;
 pub mod placement;
 pub mod touch;
 
@@ -61,6 +62,8 @@ pub struct RefereeState {
     pub cycle_kick_accel: f64,
     /// Ball position before the move (the goal test traces prev -> now).
     pub prev_ball: Vec2,
+    /// The penalty shoot-out.
+    pub penalty: penalty::PenaltyState,
 }
 
 impl RefereeState {
@@ -154,6 +157,15 @@ fn call_if(world: &mut World, call: Option<Call>, sink: &mut impl EventSink) -> 
 /// A kick, tackle, punch or collision by player `i`.
 pub fn on_touch(world: &mut World, i: usize, touch: Touch, sink: &mut impl EventSink) {
     let id = world.players[i].id;
+    if penalty::in_shoot_out(world.play_mode) {
+        world.referee.last_touch = Some(id);
+        match touch {
+            Touch::Kick { .. } | Touch::Tackle { .. } => penalty::on_kick(world, i, sink),
+            Touch::Punch => penalty::on_catch(world, i, sink),
+            Touch::Catch | Touch::Collision => {}
+        }
+        return;
+    }
     // Offside: a candidate who plays the ball.
     if call_if(world, offside::judge_touch(world, i), sink) {
         return;
@@ -215,6 +227,11 @@ pub fn on_failed_attempt(world: &mut World, i: usize, sink: &mut impl EventSink)
 pub fn on_catch(world: &mut World, i: usize, sink: &mut impl EventSink) {
     let side = world.players[i].id.side;
     world.referee.last_touch = Some(world.players[i].id);
+    if penalty::in_shoot_out(world.play_mode) {
+        sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::GoalieCatch(side)));
+        penalty::on_catch(world, i, sink);
+        return;
+    }
     if let Some(call) = catch::judge_catch(world, i) {
         apply_call(world, call, sink);
         return;
@@ -245,6 +262,11 @@ pub fn place_held_ball(world: &mut World) {
 pub fn judge_after_move(world: &mut World, sink: &mut impl EventSink) {
     let clock_call = clock::judge(world, sink);
     if call_if(world, clock_call, sink) {
+        return;
+    }
+    if penalty::in_shoot_out(world.play_mode) {
+        // Only PenaltyRef acts in the shoot-out modes.
+        penalty::judge(world, sink);
         return;
     }
     if world.play_mode == PlayMode::TimeOver || world.play_mode == PlayMode::BeforeKickOff {

@@ -3,6 +3,7 @@
 
 mod determinism;
 mod goalie;
+mod penalty;
 mod physics;
 mod referee;
 mod support;
