@@ -8,12 +8,14 @@
 //! * [`align_kicks`]: which rcl kick command made each rcg kick.
 //! * [`log_file_name`]: rcssserver's file naming.
 //! * [`LogRecorder`]: records a running match as rcg + rcl, as the server does.
+//! * [`LogInfo`]: a summary of a game log (teams, score, goals, kicks...).
 //!
 //! Gzip is detected by content. Errors are [`LogError`] with a [`Location`];
 //! lenient reads turn malformed records into [`Warning`]s.
 
 pub mod align;
 pub mod error;
+pub mod info;
 mod input;
 pub mod name;
 mod num;
@@ -23,6 +25,7 @@ pub mod record;
 
 pub use align::{align_kicks, KickMatch};
 pub use error::{Location, LogError, Warning};
+pub use info::{GoalInfo, LogInfo};
 pub use input::Source;
 pub use name::log_file_name;
 pub use record::{LogRecorder, RecordOptions, RecordedFiles};

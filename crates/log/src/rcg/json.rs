@@ -160,7 +160,13 @@ fn element(v: Value, loc: &Location, ctx: &mut Ctx<'_>) -> Result<Option<Record>
     let Some((key, body)) = top.into_iter().next() else { return Ok(None) };
     let obj = || -> Result<&Obj, LogError> { body.as_object().ok_or_else(|| bad(loc, "an object value")) };
     match key.as_str() {
-        "version" | "timestamp" => Ok(None),
+        "version" => {
+            if let Some(v) = body.as_str() {
+                ctx.header.server_version = Some(v.to_string());
+            }
+            Ok(None)
+        }
+        "timestamp" => Ok(None),
         "server_param" | "player_param" | "player_type" => {
             let o = obj()?;
             let h = &mut *ctx.header;

@@ -29,6 +29,9 @@ pub struct Header {
     pub server_raw: Vec<(String, String)>,
     /// Every pair of `player_param` as written.
     pub player_raw: Vec<(String, String)>,
+    /// The server version of a JSON log's `{"version": "19.0.0"}` record
+    /// (text and binary logs do not record it).
+    pub server_version: Option<String>,
 }
 
 /// A `team` record: names, score, and penalty counts once a shoot-out started.

@@ -3,6 +3,7 @@
 mod common;
 mod engine_round_trip;
 mod fuzz;
+mod log_info;
 mod pitfalls;
 mod real_logs;
 mod roundtrip;
