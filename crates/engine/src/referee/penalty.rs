@@ -11,12 +11,12 @@
 //!   (l1) is moved to (42.5, 10), near it;
 //! * kickers alternate: setup_l, setup_r, setup_l, ...;
 //! * setup -> ready after 70 cycles the first time (the timer is counted down
-//!   once in the cycle the shoot-out starts), 71 afterwards (`pen_setup_wait`
-//!   + 1: the timer is set when the mode changes and reaches zero one cycle
-//!   later);
+//!   once in the cycle the shoot-out starts), 71 afterwards: `pen_setup_wait`
+//!   plus one, as the timer is set when the mode changes and reaches zero
+//!   one cycle later;
 //! * ready -> miss after 11 cycles (`pen_ready_wait` + 1) when nobody kicks;
 //!   a kick in ready -> taken at once; taken -> miss after `pen_taken_wait`
-//!   + 1 cycles at the latest;
+//!   plus one cycles at the latest;
 //! * score/miss -> the next setup after 11 cycles (`pen_before_setup_wait` + 1);
 //! * the shoot-out ends as soon as one side cannot catch up (2-4 after four
 //!   kicks each): `penalty_score_r`, `penalty_winner_r` and `time_over` in the
@@ -225,7 +225,7 @@ fn check_score(world: &mut World, sink: &mut impl EventSink) {
     }
     if n > 2 * nr {
         // Sudden death: decided after each pair of kicks.
-        if n % 2 == 0 && l != r {
+        if n.is_multiple_of(2) && l != r {
             let w = if l > r { Side::Left } else { Side::Right };
             world.referee.penalty.end = Some(PenaltyEnd::Winner(w));
             world.referee.penalty.time_over = true;
@@ -410,12 +410,15 @@ fn check_players(world: &World, side: Side) -> bool {
             if is_setup(mode) && gp.dist(ball) <= 2.0 {
                 outside_player = Some(g);
             }
-        } else if gp.x.abs() < HALF_LENGTH - 1.5 || gp.y.abs() < PENALTY_AREA_HALF_WIDTH - 1.5 {
-            ok = false;
-        } else if outside > 1 {
-            ok = false;
-        } else if is_setup(mode) && outside_player.is_some_and(|o| world.players[o].pos.dist(ball) > 2.0) {
-            ok = false;
+        } else {
+            // Its goalie off the pitch beside the goal, only the kicker out
+            // of the circle, and in setup the kicker next to the ball.
+            let goalie_off = gp.x.abs() < HALF_LENGTH - 1.5 || gp.y.abs() < PENALTY_AREA_HALF_WIDTH - 1.5;
+            let kicker_away =
+                is_setup(mode) && outside == 1 && outside_player.is_some_and(|o| world.players[o].pos.dist(ball) > 2.0);
+            if goalie_off || outside > 1 || kicker_away {
+                ok = false;
+            }
         }
     } else {
         let sp = &world.profile.server;
