@@ -228,7 +228,7 @@ pub fn on_catch(world: &mut World, i: usize, sink: &mut impl EventSink) {
     let side = world.players[i].id.side;
     world.referee.last_touch = Some(world.players[i].id);
     if penalty::in_shoot_out(world.play_mode) {
-        sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::GoalieCatch(side)));
+        // CatchRef stays out of the shoot-out: no goalie_catch_ball call, no free kick.
         penalty::on_catch(world, i, sink);
         return;
     }

@@ -234,6 +234,11 @@ fn mode_sequence_and_waits_match_the_real_log() {
     misses[b.index()] = 1;
     assert_eq!(w.referee.penalty.misses, misses);
     assert_eq!(w.referee.penalty.kicks, 5);
+    // The catch of kick 4 succeeded, but CatchRef stays out of the shoot-out:
+    // no goalie_catch_ball call and no free kick.
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Catch { success: true, .. })));
+    assert!(!rec.events.iter().any(|(_, _, e)| matches!(e, Event::Referee(RefereeCall::GoalieCatch(_)))));
+    assert!(!ms.iter().any(|(_, m)| matches!(m, PlayMode::FreeKickL | PlayMode::FreeKickR)));
     // The frame carries the penalty score.
     assert_eq!(w.to_frame().penalty_score, Some(score));
 }
@@ -374,4 +379,24 @@ fn level_after_extra_time_without_penalties_ends_there() {
     }
     assert_eq!(w.time, END);
     assert_eq!(w.penalty_score, None);
+}
+
+#[test]
+fn a_kick_by_a_defending_field_player_counts_as_a_goal() {
+    let (mut w, mut rec) = to_shoot_out(profile(), 1);
+    let a = w.play_mode.side().unwrap();
+    while !is_ready(w.play_mode) {
+        idle(&mut w, 1, &mut rec);
+    }
+    let gs = goal_sign(&w);
+    let d = pid(a.opponent(), 5);
+    let ball = w.ball.pos;
+    let reach = w.player_types[w.player(d).player_type].player_size + w.profile.server.ball_size;
+    trainer::place_player(&mut w, d, ball + Vec2::new(gs * reach, 0.0), Vec2::ZERO, if gs > 0.0 { 180.0 } else { 0.0 });
+    step_with(&mut w, &[(d, BodyCommand::Kick { power: 100.0, dir: 0.0 })], &mut rec);
+    assert_eq!(w.play_mode, mode("score", a));
+    assert_eq!(w.referee.penalty.fouls[a.opponent().index()], 1);
+    let mut score = [0, 0];
+    score[a.index()] = 1;
+    assert_eq!(w.penalty_score, Some(score));
 }
