@@ -8,9 +8,12 @@ const V6: &str = "rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz";
 
 #[test]
 fn state_zero_and_parked_players() {
-    let Some(r) = rcg("robocup-2018/20180611163218-HELIOS2017_0-vs-HillStone_0.rcg.gz") else { return };
-    let parked = r.frames.iter().flat_map(|f| f.players.iter()).filter(|p| p.state == 0).count();
-    eprintln!("disconnected player entries: {parked}");
+    // No real log here has a state-0 player (checked with grep on the show
+    // lines), so the small input: a disconnected player parses as state 0.
+    let text = b"ULG5\n(show 1 ((b) 0 0 0 0) ((l 1) 0 0 -3 -37 0 0 0 0 (v h 90) (s 0 0 0 0) (c 0 0 0 0 0 0 0 0 0 0 0)))\n";
+    let r = Rcg::from_bytes(text, ReadOptions::default()).unwrap();
+    let p = &r.frames[0].players[0];
+    assert!(p.state == 0 && !p.is_enabled() && p.pos.y == -37.0);
     let Some(r6) = rcg(V6) else { return };
     assert!(r6.frames.iter().all(|f| f.players.iter().all(|p| p.state != 0 || p.pos.y <= -30.0)));
 }
@@ -57,19 +60,27 @@ fn kick_fault_and_held_tackle() {
             }
         }
     }
-    eprintln!("longest tackle flag run: {longest}");
+    assert!(longest >= 2, "tackle flags are held while the tackler is frozen: longest run {longest}");
 }
 
 #[test]
 fn goalie_catch_gives_free_kick_and_own_goals_count() {
     let Some(r) = rcg(V6) else { return };
-    for (i, f) in r.frames.iter().enumerate() {
-        if f.players.iter().any(|p| p.caught()) {
-            if let Some(n) = r.frames.get(i + 1) {
-                assert!(matches!(n.play_mode, PlayMode::FreeKickL | PlayMode::FreeKickR | PlayMode::PlayOn) || n.play_mode.is_stoppage() || true);
-            }
+    // A successful catch: the referee gives the goalie's side a free kick in the same step...
+    let mut catches = 0;
+    for f in &r.frames {
+        for p in f.players.iter().filter(|p| p.caught()) {
+            catches += 1;
+            // ... or, when the catch was of a back pass, back_pass against that side.
+            let ok = match p.side {
+                goalmine_core::Side::Left => [PlayMode::FreeKickL, PlayMode::BackPassL],
+                goalmine_core::Side::Right => [PlayMode::FreeKickR, PlayMode::BackPassR],
+            };
+            assert!(ok.contains(&f.play_mode), "catch by {:?} at {}: {:?}", p.id(), f.time, f.play_mode);
         }
     }
+    let Some(c6) = rcl("rcssserver-19/20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcl.gz") else { return };
+    assert_eq!(catches, c6.referee_calls().filter(|(_, _, m)| m.starts_with("goalie_catch_ball")).count());
     // Own goals: goal_X names the scoring side, whatever the kicker's side.
     let Some(c) = rcl("robocup-2018/20180504161434-MT2018_2-vs-YuShan2018_0.rcl.gz") else { return };
     let goals: Vec<_> = c.referee_calls().filter(|(_, _, m)| m.starts_with("goal_")).map(|(t, _, m)| (t, m.to_string())).collect();

@@ -1,7 +1,7 @@
 //! Golden checks on every real log in shared/data/real-logs.
 
 use crate::common::{rcg, rcl, RCGS};
-use goalmine_core::{state, PlayMode};
+use goalmine_core::state;
 use goalmine_log::{align::rcg_kicks, align_kicks, Format};
 
 #[test]
@@ -92,20 +92,13 @@ fn kicks_agree_with_rcl() {
         let matched = m.iter().filter(|k| k.rcl_index.is_some()).count();
         let cmds: usize = goalmine_log::align::rcl_kicks(&r, &c).values().map(|v| v.len()).sum();
         let faults: usize = r.frames.iter().flat_map(|f| f.players.iter()).filter(|p| p.has(state::KICK) && p.has(state::KICK_FAULT)).count();
-        let kick_counter: u32 = {
-            let last = r.frames.last().unwrap();
-            last.players.iter().map(|p| p.counters.kick).sum()
-        };
-        eprintln!("{g}: rcg kicks {} matched {matched} rcl kick cmds {cmds} faults {faults} counter {kick_counter}", kicks.len());
-        for k in m.iter().filter(|k| k.rcl_index.is_none()).take(3) {
-            eprintln!("  unmatched {:?} at {} mode {:?}", k.player, k.show_time, r.frames[k.frame_index].play_mode);
-        }
+        // Every KICK flag (success or fault) comes from a kick command the rcl holds.
+        assert!(matched + faults <= cmds, "{g}: {matched} kicks + {faults} faults from {cmds} commands");
         assert_eq!(matched, kicks.len(), "{g}: every successful rcg kick has its rcl command");
         for k in &m {
             let ct = k.command_time.unwrap();
             assert!(ct + 1 == k.show_time || ct == k.show_time, "{g}: kick at {} from command at {ct}", k.show_time);
         }
-        let _ = PlayMode::PlayOn;
     }
 }
 
