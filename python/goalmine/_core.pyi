@@ -1,8 +1,8 @@
 """Stubs for goalmine's Rust extension module (private: use the public modules)."""
 
-from typing import Literal, TypedDict
+from typing import Any, Literal, TypedDict
 
-__all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise"]
+__all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info"]
 
 __version__: str
 
@@ -28,3 +28,6 @@ def kick_noise(
     distances: list[float],
     source: str = "kick",
 ) -> _KickNoiseDict: ...
+def read_rcg(path: str, lenient: bool = False) -> dict[str, Any]: ...
+def read_rcl(path: str, lenient: bool = False) -> dict[str, Any]: ...
+def log_info(path: str, lenient: bool = False) -> str: ...

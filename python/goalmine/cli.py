@@ -15,12 +15,15 @@ from rich.table import Table
 
 from goalmine import _core
 from goalmine.errors import GoalmineError
+from goalmine import logs
 from goalmine.physics import DEFAULT_DISTANCES, KickSource, kick_noise, plot_kick_noise
 
 app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
 physics = typer.Typer(help="Physics reports from goalmine's rcssserver-faithful engine.", no_args_is_help=True)
 app.add_typer(physics, name="physics")
+log_app = typer.Typer(help="Read rcssserver logs (.rcg any version, .rcl; gzip or not).", no_args_is_help=True)
+app.add_typer(log_app, name="log")
 
 out = Console()
 err = Console(stderr=True)
@@ -86,6 +89,39 @@ def kick_noise_cmd(
         err.print(f"wrote {plot}", highlight=False)
 
 
+@log_app.command("info")
+def log_info_cmd(
+    files: Annotated[list[Path], typer.Argument(help="Game logs (.rcg or .rcg.gz).")],
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON object per file, one per line.")] = False,
+    lenient: Annotated[bool, typer.Option(help="Skip malformed records with a warning instead of failing.")] = False,
+) -> None:
+    """Version, teams, score, frames, cycles, goals, kicks, catches, tackles and warnings of each log."""
+    failed = False
+    for path in files:
+        try:
+            summary = logs.info(path, lenient=lenient)
+        except GoalmineError as e:
+            err.print(f"[bold red]error[/] ({e.kind}) {path}: {e}", highlight=False)
+            failed = True
+            continue
+        if as_json:
+            typer.echo(json.dumps(summary))
+            continue
+        goals = ", ".join(f"{g['cycle']}{g['side']}{' (own goal)' if g['own_goal'] else ''}" for g in summary["goals"])
+        teams = summary["teams"]
+        score = summary["score"]
+        out.print(f"[bold]{summary['file']}[/]", highlight=False)
+        out.print(f"  format {summary['version']} ({summary['server_hint']}), {teams[0]} {score[0]}-{score[1]} {teams[1]}",
+                  highlight=False)
+        out.print(f"  {summary['frames']} frames, cycles {summary['first_cycle']}..{summary['last_cycle']}; "
+                  f"kicks {summary['kicks']}, catches {summary['catches']}, tackles {summary['tackles']}", highlight=False)
+        out.print(f"  goals: {goals or 'none'}", highlight=False)
+        for w in summary["warnings"]:
+            out.print(f"  [yellow]warning[/]: {w}", highlight=False)
+    if failed:
+        raise typer.Exit(code=2)
+
+
 def main() -> None:
     """Entry point of the ``goalmine`` console script."""
     app()
@@ -93,3 +129,4 @@ def main() -> None:
 
 if __name__ == "__main__":
     main()
+

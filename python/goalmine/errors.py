@@ -6,7 +6,7 @@ or ``"invalid_choice"``) and a ``loc`` tuple saying where the problem is.
 
 from __future__ import annotations
 
-__all__ = ["GoalmineError", "ParamError", "EngineError"]
+__all__ = ["GoalmineError", "ParamError", "EngineError", "LogError", "LogFileError"]
 
 
 class GoalmineError(Exception):
@@ -31,3 +31,11 @@ class ParamError(GoalmineError, ValueError):
 
 class EngineError(GoalmineError):
     """Something the match engine refuses (e.g. an unknown player type)."""
+
+
+class LogError(GoalmineError, ValueError):
+    """A log file that does not parse: ``loc`` is (path, line, column) or (path, offset)."""
+
+
+class LogFileError(LogError, OSError):
+    """A log file that cannot be opened or read."""

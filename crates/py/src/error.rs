@@ -3,6 +3,7 @@
 
 use goalmine_core::ParamError;
 use goalmine_engine::EngineError;
+use goalmine_log::LogError;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -13,6 +14,7 @@ use pyo3::types::{PyDict, PyType};
 pub enum Error {
     Param(ParamError),
     Engine(EngineError),
+    Log(LogError),
     /// A string argument that is not one of the allowed values.
     Choice { arg: &'static str, found: String, expected: &'static [&'static str] },
 }
@@ -32,12 +34,41 @@ impl From<EngineError> for Error {
     }
 }
 
+impl From<LogError> for Error {
+    fn from(e: LogError) -> Self {
+        Error::Log(e)
+    }
+}
+
 impl Error {
+    /// Where the problem is: (path, line, column, byte offset), as far as known.
+    fn loc(&self) -> Vec<(String, u64)> {
+        match self {
+            Error::Log(e) => {
+                let l = e.location();
+                let mut v = vec![];
+                if let Some(line) = l.line {
+                    v.push(("line".to_string(), line));
+                }
+                if let Some(c) = l.column {
+                    v.push(("column".to_string(), c));
+                }
+                if let Some(o) = l.offset {
+                    v.push(("offset".to_string(), o));
+                }
+                v
+            }
+            _ => vec![],
+        }
+    }
+
     /// The `goalmine.errors` class, the stable kind slug and the message.
     fn parts(&self) -> (&'static str, &'static str, String) {
         match self {
             Error::Param(e) => ("ParamError", e.kind(), e.to_string()),
             Error::Engine(e) => ("EngineError", e.kind(), e.to_string()),
+            Error::Log(e) if e.kind() == "io" => ("LogFileError", e.kind(), e.to_string()),
+            Error::Log(e) => ("LogError", e.kind(), e.to_string()),
             Error::Choice { arg, found, expected } => (
                 "ParamError",
                 "invalid_choice",
@@ -49,10 +80,14 @@ impl Error {
 
 static PARAM_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 static ENGINE_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+static LOG_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+static LOG_FILE_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 
 fn class<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bound<'py, PyType>> {
     let cell = match name {
         "ParamError" => &PARAM_ERROR,
+        "LogError" => &LOG_ERROR,
+        "LogFileError" => &LOG_FILE_ERROR,
         _ => &ENGINE_ERROR,
     };
     cell.import(py, "goalmine.errors", name)
@@ -61,10 +96,23 @@ fn class<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bound<'py, P
 impl From<Error> for PyErr {
     fn from(err: Error) -> PyErr {
         let (name, kind, message) = err.parts();
+        let loc = err.loc();
         Python::attach(|py| {
             let build = || -> PyResult<PyErr> {
                 let kwargs = PyDict::new(py);
                 kwargs.set_item("kind", kind)?;
+                let path = match &err {
+                    Error::Log(e) => e.location().path.clone(),
+                    _ => None,
+                };
+                let mut items: Vec<Bound<'_, PyAny>> = vec![];
+                if let Some(p) = path {
+                    items.push(p.into_pyobject(py)?.into_any());
+                }
+                for (_, v) in &loc {
+                    items.push(v.into_pyobject(py)?.into_any());
+                }
+                kwargs.set_item("loc", pyo3::types::PyTuple::new(py, items)?)?;
                 let value = class(py, name)?.call((message.as_str(),), Some(&kwargs))?;
                 Ok(PyErr::from_value(value))
             };

@@ -6,6 +6,8 @@
 mod conversion;
 mod detach;
 mod error;
+mod frames;
+mod logs;
 
 use goalmine_core::{Profile, ServerParams};
 use goalmine_engine::lab;
@@ -59,5 +61,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(profile_names, m)?)?;
     m.add_function(wrap_pyfunction!(server_params, m)?)?;
     m.add_function(wrap_pyfunction!(kick_noise, m)?)?;
+    m.add_function(wrap_pyfunction!(logs::read_rcg, m)?)?;
+    m.add_function(wrap_pyfunction!(logs::read_rcl, m)?)?;
+    m.add_function(wrap_pyfunction!(logs::log_info, m)?)?;
     Ok(())
 }
