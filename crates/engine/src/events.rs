@@ -15,6 +15,10 @@ pub enum RefereeCall {
     HalfTime,
     TimeUp,
     TimeExtended,
+    /// The goal a penalty shoot-out uses (the goal of this side).
+    PenaltyOnField(Side),
+    PenaltyWinner(Side),
+    PenaltyDraw,
 }
 
 impl std::fmt::Display for RefereeCall {
@@ -28,6 +32,9 @@ impl std::fmt::Display for RefereeCall {
             RefereeCall::HalfTime => f.write_str("half_time"),
             RefereeCall::TimeUp => f.write_str("time_up"),
             RefereeCall::TimeExtended => f.write_str("time_extended"),
+            RefereeCall::PenaltyOnField(s) => write!(f, "penalty_onfield_{}", s.letter()),
+            RefereeCall::PenaltyWinner(s) => write!(f, "penalty_winner_{}", s.letter()),
+            RefereeCall::PenaltyDraw => f.write_str("penalty_draw"),
         }
     }
 }

@@ -32,13 +32,13 @@
 //! next to the ball, its goalie beside the goal, the others in the centre
 //! circle, the defending goalie no further out than `pen_max_goalie_dist_x`).
 //!
-//! Two known differences: winner, draw, onfield and foul calls are kept in
+//! Known difference: foul calls are kept in
 //! [`PenaltyState`] (there is no `RefereeCall` for them); and the shoot-out
 //! ends level after `pen_nr_kicks + pen_max_extra_kicks` kicks each (in
 //! rcssserver 19 that branch is unreachable and sudden death never ends).
 
 use super::{apply_call, Call};
-use crate::events::EventSink;
+use crate::events::{Event, EventSink, RefereeCall};
 use crate::world::World;
 use goalmine_core::{pitch, PlayMode, Side, Vec2};
 use serde::{Deserialize, Serialize};
@@ -163,6 +163,7 @@ pub fn start(world: &mut World, sink: &mut impl EventSink) {
     world.referee.holder = None;
     world.referee.penalty = PenaltyState { started: true, goal: Some(goal), taker: Some(first_flip), ..Default::default() };
     world.penalty_score = Some([0, 0]);
+    sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::PenaltyOnField(goal)));
     // The goalie of the team that does not defend that goal comes close to it.
     let gs = goal_sign(world);
     let other = goal.opponent();
@@ -206,6 +207,16 @@ fn foul(world: &mut World, side: Side, sink: &mut impl EventSink) {
     }
 }
 
+/// Records the result and announces it (`penalty_winner_x` / `penalty_draw`).
+fn decide(world: &mut World, end: PenaltyEnd, sink: &mut impl EventSink) {
+    world.referee.penalty.end = Some(end);
+    let call = match end {
+        PenaltyEnd::Winner(s) => RefereeCall::PenaltyWinner(s),
+        PenaltyEnd::Draw => RefereeCall::PenaltyDraw,
+    };
+    sink.event(world.time, world.stoppage, &Event::Referee(call));
+}
+
 /// penalty_check_score: is the shoot-out decided?
 fn check_score(world: &mut World, sink: &mut impl EventSink) {
     let sp = &world.profile.server;
@@ -218,7 +229,7 @@ fn check_score(world: &mut World, sink: &mut impl EventSink) {
         // Our guard: rcssserver 19 tests this after `n > 2 * nr`, so it is
         // never reached there and a level sudden death goes on for ever.
         if l == r {
-            world.referee.penalty.end = Some(PenaltyEnd::Draw);
+            decide(world, PenaltyEnd::Draw, sink);
             world.referee.penalty.time_over = true;
             return;
         }
@@ -227,7 +238,7 @@ fn check_score(world: &mut World, sink: &mut impl EventSink) {
         // Sudden death: decided after each pair of kicks.
         if n.is_multiple_of(2) && l != r {
             let w = if l > r { Side::Left } else { Side::Right };
-            world.referee.penalty.end = Some(PenaltyEnd::Winner(w));
+            decide(world, PenaltyEnd::Winner(w), sink);
             world.referee.penalty.time_over = true;
         }
         return;
@@ -245,10 +256,10 @@ fn check_score(world: &mut World, sink: &mut impl EventSink) {
     }
     if max_l < r as i64 {
         // rcssserver ends at once for the right team, a cycle later for the left.
-        world.referee.penalty.end = Some(PenaltyEnd::Winner(Side::Right));
+        decide(world, PenaltyEnd::Winner(Side::Right), sink);
         change(world, PlayMode::TimeOver, None, sink);
     } else if max_r < l as i64 {
-        world.referee.penalty.end = Some(PenaltyEnd::Winner(Side::Left));
+        decide(world, PenaltyEnd::Winner(Side::Left), sink);
         world.referee.penalty.time_over = true;
     }
 }

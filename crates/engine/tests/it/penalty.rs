@@ -275,6 +275,16 @@ fn ends_as_soon_as_one_side_cannot_catch_up() {
         score[a.index()] = 3;
         assert_eq!(w.penalty_score, Some(score));
         assert_eq!(w.referee.penalty.end, Some(PenaltyEnd::Winner(a)));
+        // Announced as in the real rcl: penalty_onfield_x first, penalty_winner_x once.
+        let calls: Vec<String> = rec
+            .events
+            .iter()
+            .filter_map(|(_, _, e)| match e {
+                Event::Referee(c @ (RefereeCall::PenaltyWinner(_) | RefereeCall::PenaltyOnField(_))) => Some(c.to_string()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(calls, vec![format!("penalty_onfield_{}", goals.last().unwrap().letter()), format!("penalty_winner_{}", a.letter())]);
         assert_eq!(w.referee.penalty.kicks, 6);
         // time_over stays.
         idle(&mut w, 5, &mut rec);
