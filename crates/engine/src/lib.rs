@@ -11,6 +11,7 @@
 //! * [`EventSink`]: kicks, catches, tackles, goals, referee calls, frames;
 //! * [`lab`]: physics experiments (kick noise).
 
+pub mod client;
 pub mod collisions;
 pub mod commands;
 mod error;
@@ -25,6 +26,7 @@ mod step;
 pub mod trainer;
 pub mod world;
 
+pub use client::{run_cycle, Client, Observation};
 pub use error::EngineError;
 pub use events::{Event, EventSink, Recorder, RefereeCall};
 pub use step::step;
