@@ -6,22 +6,21 @@ const POW10: [f64; 23] = [
     1e20, 1e21, 1e22,
 ];
 
+/// A leading `-` or `+`: (negative, bytes it takes).
+#[inline]
+fn leading_sign(s: &[u8]) -> (bool, usize) {
+    match s.first() {
+        Some(b'-') => (true, 1),
+        Some(b'+') => (false, 1),
+        _ => (false, 0),
+    }
+}
+
 /// Parses a decimal float (`-0`, `12.5`, `1e+06`, `.5`). Correctly rounded:
 /// when the digits fit in 2^53 and the decimal exponent in ±22 the result is
 /// one exact IEEE operation; anything else goes through `str::parse`.
 pub fn parse_f64(s: &[u8]) -> Option<f64> {
-    let mut i = 0;
-    let neg = match s.first() {
-        Some(b'-') => {
-            i = 1;
-            true
-        }
-        Some(b'+') => {
-            i = 1;
-            false
-        }
-        _ => false,
-    };
+    let (neg, mut i) = leading_sign(s);
     let mut mant: u64 = 0;
     let mut digits = 0u32;
     let mut exp: i32 = 0;
@@ -84,18 +83,7 @@ pub fn parse_f64(s: &[u8]) -> Option<f64> {
 }
 
 fn parse_exp(s: &[u8]) -> Option<(i32, usize)> {
-    let mut i = 0;
-    let neg = match s.first() {
-        Some(b'-') => {
-            i = 1;
-            true
-        }
-        Some(b'+') => {
-            i = 1;
-            false
-        }
-        _ => false,
-    };
+    let (neg, mut i) = leading_sign(s);
     let start = i;
     let mut e: i32 = 0;
     while i < s.len() && s[i].is_ascii_digit() {
