@@ -98,10 +98,6 @@ impl Player {
         self.tackle_cycles > 0 || self.foul_cycles > 0
     }
 
-    /// Face direction, body + neck (rad).
-    pub fn face(&self) -> f64 {
-        goalmine_core::normalize_angle(self.body + self.neck)
-    }
 }
 
 /// Counts of what the engine rejected, for diagnostics.
@@ -212,10 +208,6 @@ impl World {
 
     pub fn player_mut(&mut self, id: PlayerId) -> &mut Player {
         &mut self.players[id.index()]
-    }
-
-    pub fn ptype(&self, i: usize) -> &PlayerType {
-        &self.player_types[self.players[i].player_type]
     }
 
     /// The frame a game log would record for the current state.

@@ -27,7 +27,6 @@ pub fn judge_touch(world: &mut World, i: usize, touch: Touch) -> Option<Call> {
         }
         if matches!(mode, PlayMode::GoalKickL | PlayMode::GoalKickR) {
             // An opponent touched the ball before it left the area: retake.
-            world.referee.goal_kicks_retaken += 1;
             let at = world.ball.pos;
             return Some(Call::at(mode, at));
         }

@@ -16,7 +16,7 @@ pub mod touch;
 
 use crate::events::{Event, EventSink, RefereeCall};
 use crate::world::World;
-use goalmine_core::{state, PlayMode, PlayerId, Side, Vec2};
+use goalmine_core::{PlayMode, PlayerId, Side, Vec2};
 use serde::{Deserialize, Serialize};
 
 /// Steps the after-goal stoppage lasts (rcssserver's AFTER_GOAL_WAIT).
@@ -47,8 +47,6 @@ pub struct RefereeState {
     pub free_kick_taker: Option<(usize, bool)>,
     /// A goal cannot be scored until a second player touches the ball.
     pub indirect_kicker: Option<usize>,
-    /// Retaken goal kicks.
-    pub goal_kicks_retaken: u32,
     /// Ball-stuck anchor and the steps the ball has stayed near it.
     pub stuck_anchor: Vec2,
     pub stuck_steps: u32,
@@ -100,7 +98,6 @@ impl Call {
 pub enum Touch {
     Kick { accel: f64 },
     Tackle { accel: f64 },
-    Catch,
     Punch,
     Collision,
 }
@@ -162,7 +159,7 @@ pub fn on_touch(world: &mut World, i: usize, touch: Touch, sink: &mut impl Event
         match touch {
             Touch::Kick { .. } | Touch::Tackle { .. } => penalty::on_kick(world, i, sink),
             Touch::Punch => penalty::on_catch(world, i, sink),
-            Touch::Catch | Touch::Collision => {}
+            Touch::Collision => {}
         }
         return;
     }
@@ -176,9 +173,8 @@ pub fn on_touch(world: &mut World, i: usize, touch: Touch, sink: &mut impl Event
         Touch::Kick { accel } | Touch::Tackle { accel } => accel,
         _ => 0.0,
     };
-    let counts_as_last = !matches!(touch, Touch::Kick { .. } | Touch::Tackle { .. })
-        || accel >= world.referee.cycle_kick_accel
-        || world.referee.last_touch.is_none();
+    let counts_as_last =
+        !matches!(touch, Touch::Kick { .. } | Touch::Tackle { .. }) || accel >= world.referee.cycle_kick_accel;
     if counts_as_last {
         world.referee.last_touch = Some(id);
         if accel > 0.0 {
@@ -237,13 +233,11 @@ pub fn on_catch(world: &mut World, i: usize, sink: &mut impl EventSink) {
         return;
     }
     sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::GoalieCatch(side)));
-    world.referee.holder = Some(i);
     world.referee.goalie_moves = 0;
     world.referee.last_kicker = None;
-    world.players[i].state |= state::CATCH;
-    let pos = world.ball.pos;
-    apply_call(world, Call::at(PlayMode::free_kick(side), pos), sink);
+    // The goalie's own free kick keeps the holder (see `apply_call`).
     world.referee.holder = Some(i);
+    apply_call(world, Call::new(PlayMode::free_kick(side)), sink);
     place_held_ball(world);
 }
 

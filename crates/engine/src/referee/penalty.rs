@@ -279,14 +279,7 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) {
     let mut ok_r = check_players(world, Side::Right);
     let coach = PEN_COACH_MOVES_PLAYERS;
     if coach && (is_ready(mode) || is_taken(mode)) {
-        if !ok_l {
-            place_all(world, Side::Left);
-        }
-        if !ok_r {
-            place_all(world, Side::Right);
-        }
-        ok_l = true;
-        ok_r = true;
+        (ok_l, ok_r) = put_back(world, ok_l, ok_r);
     }
     if world.referee.penalty.timer <= 0 {
         timeout(world, ok_l, ok_r, sink);
@@ -295,17 +288,22 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) {
     }
 }
 
+/// pen_coach_moves_players: the referee puts each side's misplaced players
+/// back; both sides are then in place.
+fn put_back(world: &mut World, ok_l: bool, ok_r: bool) -> (bool, bool) {
+    if !ok_l {
+        place_all(world, Side::Left);
+    }
+    if !ok_r {
+        place_all(world, Side::Right);
+    }
+    (true, true)
+}
+
 fn timeout(world: &mut World, mut ok_l: bool, mut ok_r: bool, sink: &mut impl EventSink) {
     let mode = world.play_mode;
     if PEN_COACH_MOVES_PLAYERS && is_setup(mode) {
-        if !ok_l {
-            place_all(world, Side::Left);
-        }
-        if !ok_r {
-            place_all(world, Side::Right);
-        }
-        ok_l = true;
-        ok_r = true;
+        (ok_l, ok_r) = put_back(world, ok_l, ok_r);
     }
     let t = taker(world);
     if is_over(mode) {
