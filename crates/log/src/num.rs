@@ -25,33 +25,28 @@ pub fn parse_f64(s: &[u8]) -> Option<f64> {
     let mut digits = 0u32;
     let mut exp: i32 = 0;
     let mut any = false;
-    while i < s.len() && s[i].is_ascii_digit() {
-        any = true;
-        if digits < 19 {
-            mant = mant * 10 + (s[i] - b'0') as u64;
+    let mut point = false;
+    // Integer and fraction digits in one loop; each fraction digit lowers the exponent.
+    while i < s.len() {
+        let c = s[i];
+        if c.is_ascii_digit() {
+            any = true;
+            if digits >= 19 {
+                return slow(s);
+            }
+            mant = mant * 10 + (c - b'0') as u64;
             if mant != 0 {
                 digits += 1;
             }
-        } else {
-            return slow(s);
-        }
-        i += 1;
-    }
-    if i < s.len() && s[i] == b'.' {
-        i += 1;
-        while i < s.len() && s[i].is_ascii_digit() {
-            any = true;
-            if digits < 19 {
-                mant = mant * 10 + (s[i] - b'0') as u64;
-                if mant != 0 {
-                    digits += 1;
-                }
+            if point {
                 exp -= 1;
-            } else {
-                return slow(s);
             }
-            i += 1;
+        } else if c == b'.' && !point {
+            point = true;
+        } else {
+            break;
         }
+        i += 1;
     }
     if !any {
         return slow(s);
@@ -177,6 +172,15 @@ mod tests {
             assert!(parse_f64(t.as_bytes()).is_none(), "{t}");
         }
         assert!(parse_f64(b"-0").unwrap().is_sign_negative());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn random_decimals_match_std(t in "-?[0-9]{0,12}(\\.[0-9]{0,8})?(e[+-]?[0-9]{1,2})?") {
+            let want: Option<f64> = t.parse().ok();
+            let got = parse_f64(t.as_bytes());
+            proptest::prop_assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{}", t);
+        }
     }
 
     #[test]

@@ -75,11 +75,12 @@ impl<'a> Cur<'a> {
         &self.s[start..self.p]
     }
 
+    /// The next token read by `parse`; on failure the error points at the token.
     #[inline]
-    pub fn f64(&mut self, what: &'static str) -> R<f64> {
+    fn number<T>(&mut self, what: &'static str, parse: impl Fn(&[u8]) -> Option<T>) -> R<T> {
         let save = self.p;
         let t = self.token();
-        match parse_f64(t) {
+        match parse(t) {
             Some(v) => Ok(v),
             None => {
                 self.p = save;
@@ -90,17 +91,13 @@ impl<'a> Cur<'a> {
     }
 
     #[inline]
+    pub fn f64(&mut self, what: &'static str) -> R<f64> {
+        self.number(what, parse_f64)
+    }
+
+    #[inline]
     pub fn u32(&mut self, what: &'static str) -> R<u32> {
-        let save = self.p;
-        let t = self.token();
-        match parse_u32(t) {
-            Some(v) => Ok(v),
-            None => {
-                self.p = save;
-                self.ws();
-                self.err(what)
-            }
-        }
+        self.number(what, parse_u32)
     }
 
     pub fn lit(&mut self, word: &[u8], what: &'static str) -> R<()> {
