@@ -13,6 +13,11 @@
 //! Gzip is detected by content. Errors are [`LogError`] with a [`Location`];
 //! lenient reads turn malformed records into [`Warning`]s.
 
+// `LogError` carries its whole location (path, line, column, offset) and what
+// was expected and found: large, but only on the cold error path; the line
+// parsers use a small internal error and build a `LogError` once.
+#![allow(clippy::result_large_err)]
+
 pub mod align;
 pub mod error;
 pub mod info;

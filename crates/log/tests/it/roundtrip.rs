@@ -28,7 +28,7 @@ fn frames() -> Vec<Frame> {
             p.body = -179.999 + i as f64;
             p.neck = 90.0 - i as f64;
             p.point_to = (i == 9).then(|| Vec2::new(35.9456, -4.9738));
-            p.attention = (i % 2 == 0).then(|| PlayerId { side: Side::Right, unum: 3 });
+            p.attention = (i % 2 == 0).then_some(PlayerId { side: Side::Right, unum: 3 });
             p.view_width = 120.0;
             p.stamina = 7750.22;
             p.effort = 0.971129;
