@@ -14,7 +14,8 @@ use pyo3::types::{PyDict, PyType};
 pub enum Error {
     Param(ParamError),
     Engine(EngineError),
-    Log(LogError),
+    /// Boxed: a log error carries its whole location.
+    Log(Box<LogError>),
     /// A string argument that is not one of the allowed values.
     Choice { arg: &'static str, found: String, expected: &'static [&'static str] },
 }
@@ -36,7 +37,7 @@ impl From<EngineError> for Error {
 
 impl From<LogError> for Error {
     fn from(e: LogError) -> Self {
-        Error::Log(e)
+        Error::Log(Box::new(e))
     }
 }
 

@@ -3,6 +3,10 @@
 //! Long calls go through [`detach::run`], which releases the GIL and maps
 //! errors to the classes of `goalmine.errors`.
 
+// goalmine-log's `LogError` is large (it carries its location); it only
+// travels the cold error path of these calls.
+#![allow(clippy::result_large_err)]
+
 mod conversion;
 mod detach;
 mod error;

@@ -7,6 +7,9 @@ use goalmine_log::{read_rcg_with, read_rcl_with, Command, LogInfo, RclEvent, Rea
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
+/// (time, left name, right name, left score, right score) of a team record.
+type TeamRow = (u32, Option<String>, Option<String>, u32, u32);
+
 fn opts(lenient: bool) -> ReadOptions {
     ReadOptions { lenient, ..ReadOptions::default() }
 }
@@ -47,7 +50,7 @@ pub fn read_rcg<'py>(py: Python<'py>, path: String, lenient: bool) -> PyResult<B
     d.set_item("columns", frame_columns(py, &rcg.frames)?)?;
     let modes: Vec<(u32, &str)> = rcg.playmodes.iter().map(|(t, m)| (*t, m.name())).collect();
     d.set_item("playmodes", modes)?;
-    let teams: Vec<(u32, Option<String>, Option<String>, u32, u32)> = rcg
+    let teams: Vec<TeamRow> = rcg
         .team_changes
         .iter()
         .map(|t| (t.time, t.names[0].clone(), t.names[1].clone(), t.score[0], t.score[1]))

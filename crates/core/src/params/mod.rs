@@ -131,9 +131,7 @@ mod tests {
 
     #[test]
     fn validation_names_every_bad_parameter() {
-        let mut sp = ServerParams::default();
-        sp.ball_decay = -0.1;
-        sp.goal_width = 0.0;
+        let sp = ServerParams { ball_decay: -0.1, goal_width: 0.0, ..ServerParams::default() };
         let err = sp.validate().unwrap_err();
         let text = err.to_string();
         assert!(text.contains("ball_decay") && text.contains("goal_width"), "{text}");
