@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs goalmine with its test extras (editable, release build) and runs every
-# test: crate boundaries, Rust (cargo test), the stubs and types (mypy), Python (pytest).
+# test: crate boundaries, Rust lints (clippy) and tests (cargo test), the stubs and types (mypy), Python (pytest).
 source "$(dirname "${BASH_SOURCE[0]}")/_env.sh"
 
 echo "==> pip install -e .[test]"
@@ -8,6 +8,9 @@ python -m pip install --quiet -e '.[test]'
 
 echo "==> crate boundaries"
 bash scripts/check_boundaries.sh
+
+echo "==> cargo clippy (warnings are errors)"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 echo "==> cargo test (all crates but the cdylib goalmine-py, which cannot link a test binary)"
 cargo test --workspace --exclude goalmine-py
