@@ -17,6 +17,10 @@ from goalmine.models._fixtures import make_case as _make_case
 make_case = functools.lru_cache(maxsize=None)(_make_case)  # each case is trained once per session
 
 FIXTURES = Path(__file__).resolve().parent.parent / "crates" / "model" / "tests" / "fixtures"
+#: relative tolerance for regenerated fixture inputs (see docs/DETERMINISM.md)
+INPUT_RTOL = 1e-12
+#: absolute floor for values near zero (the inputs are metres, degrees and counts of order 1-100)
+INPUT_ATOL = 1e-12
 
 
 @pytest.fixture(scope="module")
@@ -61,8 +65,28 @@ def test_fixtures_regenerate_identically(case: str) -> None:
     if committed["generated_with"]["sklearn"] != sklearn.__version__:
         pytest.skip(f"fixtures were made with scikit-learn {committed['generated_with']['sklearn']}")
     _, vectors, _ = make_case(case)
-    assert vectors["inputs"] == committed["inputs"]
+    # The inputs pass through numpy's SIMD transcendental kernels (chosen by CPU) and libm, so a
+    # regeneration on another CPU may differ in the last bits: compare to INPUT_RTOL/INPUT_ATOL, which a real
+    # change of the generator (another seed, another formula, another row) exceeds by many orders.
+    got, want = read_vectors_from(vectors)[0], read_vectors_from(committed)[0]
+    assert got.shape == want.shape
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
+    np.testing.assert_allclose(got, want, rtol=INPUT_RTOL, atol=INPUT_ATOL, equal_nan=True)
+    # Retraining on inputs that differ in the last bits moves the scores far less than the
+    # scorer's own parity tolerance.
     np.testing.assert_allclose(vectors["expected"], committed["expected"], rtol=0, atol=1e-9)
+
+
+def test_the_regeneration_check_catches_a_real_change() -> None:
+    """The tolerance above is not so loose that a changed generator would pass."""
+    committed = read_vectors(FIXTURES / "mlp.vectors.json")[0]
+    other_seed = read_vectors_from(_make_case("mlp", seed=1)[1])[0]
+    assert not np.allclose(other_seed, committed, rtol=INPUT_RTOL, atol=INPUT_ATOL, equal_nan=True)
+    one_ulp_off = np.nextafter(committed, np.inf)
+    np.testing.assert_allclose(one_ulp_off, committed, rtol=INPUT_RTOL, atol=INPUT_ATOL, equal_nan=True)
+    nudged = committed.copy()
+    nudged[3, 0] *= 1 + 1e-9  # a change far below any physical meaning still fails
+    assert not np.allclose(nudged, committed, rtol=INPUT_RTOL, atol=INPUT_ATOL, equal_nan=True)
 
 
 def _logistic_doc() -> dict[str, Any]:

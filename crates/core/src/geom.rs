@@ -1,6 +1,7 @@
 //! Plane geometry in server coordinates: metres, +x towards the right goal,
 //! +y towards the bottom touch line, angles from +x turning towards +y.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -22,13 +23,13 @@ impl Vec2 {
     /// The vector of length `r` pointing at `angle` radians.
     #[inline]
     pub fn polar(r: f64, angle: f64) -> Self {
-        let (s, c) = angle.sin_cos();
+        let (s, c) = math::sin_cos(angle);
         Vec2 { x: r * c, y: r * s }
     }
 
     #[inline]
     pub fn norm(self) -> f64 {
-        self.x.hypot(self.y)
+        math::hypot(self.x, self.y)
     }
 
     #[inline]
@@ -42,7 +43,7 @@ impl Vec2 {
         if self.x == 0.0 && self.y == 0.0 {
             0.0
         } else {
-            self.y.atan2(self.x)
+            math::atan2(self.y, self.x)
         }
     }
 
@@ -64,7 +65,7 @@ impl Vec2 {
     /// This vector turned by `angle` radians.
     #[inline]
     pub fn rotate(self, angle: f64) -> Vec2 {
-        let (s, c) = angle.sin_cos();
+        let (s, c) = math::sin_cos(angle);
         Vec2::new(self.x * c - self.y * s, self.x * s + self.y * c)
     }
 

@@ -1,21 +1,23 @@
 //! Closed forms of free ball and player motion (rcss-physics.md sections 4, 5, 12).
 //! Noise-free: what a player or an analysis expects on average.
 
+use crate::math;
+
 /// Distance a ball covers in `n` cycles from speed `v0` with `decay`:
 /// v0 (1 - decay^n) / (1 - decay).
 pub fn ball_travel(v0: f64, decay: f64, n: f64) -> f64 {
-    v0 * (1.0 - decay.powf(n)) / (1.0 - decay)
+    v0 * (1.0 - math::powf(decay, n)) / (1.0 - decay)
 }
 
 /// Cycles a ball from speed `v0` needs to cover `dist`; None if it never does.
 pub fn ball_cycles_to(dist: f64, v0: f64, decay: f64) -> Option<f64> {
     let r = 1.0 - dist * (1.0 - decay) / v0;
-    (v0 > 0.0 && r > 0.0).then(|| r.ln() / decay.ln())
+    (v0 > 0.0 && r > 0.0).then(|| math::ln(r) / math::ln(decay))
 }
 
 /// Speed a ball has after `n` cycles from `v0`.
 pub fn ball_speed_after(v0: f64, decay: f64, n: f64) -> f64 {
-    v0 * decay.powf(n)
+    v0 * math::powf(decay, n)
 }
 
 /// Farthest a ball from `v0` ever travels.
@@ -40,7 +42,7 @@ pub fn dash_travel(accel: f64, decay: f64, n: u32) -> f64 {
 /// sigma(d) = -a ln(1 - d / d_max). Their fit (the paper's eq. 6) is a = 1.88,
 /// d_max = 45; it grows without bound towards d_max. None at or past d_max.
 pub fn kok_sigma(d: f64, a: f64, d_max: f64) -> Option<f64> {
-    (d < d_max && d_max > 0.0).then(|| -a * (1.0 - d / d_max).ln())
+    (d < d_max && d_max > 0.0).then(|| -a * math::ln(1.0 - d / d_max))
 }
 
 /// Kok et al.'s constants for [`kok_sigma`].

@@ -6,12 +6,14 @@
 //! * [`PlayMode`], [`Side`], [`PlayerId`];
 //! * [`Frame`]: one show record, the one frame type of readers and engine;
 //! * [`kinematics`]: noise-free ball and dash motion;
+//! * [`math`]: the transcendental functions, the same bits on every machine;
 //! * [`Rng`]: the seeded generator that makes matches reproducible.
 
 pub mod command;
 pub mod frame;
 pub mod geom;
 pub mod kinematics;
+pub mod math;
 pub mod params;
 pub mod pitch;
 mod playmode;

@@ -4,7 +4,7 @@
 use crate::events::{Event, EventSink};
 use crate::referee::{self, Touch};
 use crate::world::{LegCommand, World};
-use goalmine_core::{normalize_angle, pitch, state, BodyCommand, ClientCommand, NoiseModel, PlayMode, Side, Vec2};
+use goalmine_core::{math, normalize_angle, pitch, state, BodyCommand, ClientCommand, NoiseModel, PlayMode, Side, Vec2};
 use std::f64::consts::PI;
 
 /// Applies every player's command for this cycle, in a random order drawn from
@@ -350,7 +350,7 @@ fn tackle(world: &mut World, i: usize, power_or_dir: f64, foul: bool, sink: &mut
     let fail_prob = if reach <= 0.0 || sp.tackle_width <= 0.0 {
         1.0
     } else {
-        (rel.x.abs() / reach).powf(exponent) + (rel.y.abs() / sp.tackle_width).powf(exponent)
+        math::powf(rel.x.abs() / reach, exponent) + math::powf(rel.y.abs() / sp.tackle_width, exponent)
     };
     let success = fail_prob < 1.0 && world.rng.unit() >= fail_prob;
     if !(success && intentional) {

@@ -3,7 +3,7 @@
 //! after the kick can enter a variable.
 
 use goalmine_core::kinematics::{kok_sigma, KOK_A, KOK_D_MAX};
-use goalmine_core::{Frame, PlayerId, PlayerType, Profile, Side, Vec2};
+use goalmine_core::{math, Frame, PlayerId, PlayerType, Profile, Side, Vec2};
 
 /// Kok et al.'s lateral spread of a kicked ball, sigma(d) = -a ln(1 - d/d_max)
 /// (m at distance d m); their fit is a = 1.88, d_max = 45 (the paper's eq. 6).
@@ -133,7 +133,7 @@ fn erfc(x: f64) -> f64 {
         d = ty * d - dd + c;
         dd = tmp;
     }
-    let r = t * (-z * z + 0.5 * (COF[0] + ty * d) - dd).exp();
+    let r = t * math::exp(-z * z + 0.5 * (COF[0] + ty * d) - dd);
     if x >= 0.0 {
         r
     } else {

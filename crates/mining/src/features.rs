@@ -14,7 +14,7 @@
 use crate::context::{normal_cdf, ShotContext};
 use crate::scene::Scene;
 use goalmine_core::kinematics::ball_cycles_to;
-use goalmine_core::{normalize_deg, Vec2};
+use goalmine_core::{math, normalize_deg, Vec2};
 
 /// One shot variable.
 #[derive(Clone, Copy)]
@@ -219,7 +219,7 @@ fn kick_speed(s: &Scene) -> f64 {
 
 fn kick_direction(s: &Scene) -> f64 {
     if s.speed > 0.0 {
-        normalize_deg(s.vel.y.atan2(s.vel.x).to_degrees())
+        normalize_deg(math::atan2(s.vel.y, s.vel.x).to_degrees())
     } else {
         f64::NAN
     }
@@ -294,12 +294,12 @@ pub(crate) fn dash_cycles(dist: f64, accel: f64, decay: f64, v_max: f64) -> f64 
         return f64::INFINITY;
     }
     let c = decay / (1.0 - decay);
-    let ln_d = decay.ln();
+    let ln_d = math::ln(decay);
     let mut n = dist / v + c;
     // Past ~12 cycles decay^n is below 1e-4 of a cycle's worth: the asymptote is exact enough.
     let steps = if n * -ln_d > 9.0 { 0 } else { 2 };
     for _ in 0..steps {
-        let dn = decay.powf(n);
+        let dn = math::powf(decay, n);
         let f = v * (n - c * (1.0 - dn)) - dist;
         let df = v * (1.0 + c * dn * ln_d);
         n -= f / df;
@@ -317,7 +317,7 @@ fn goalie_reach_margin(s: &Scene) -> f64 {
     let v_top = t.player_speed_max.min(accel / (1.0 - t.player_decay));
     // Catch area: a catch_l x catch_w rectangle the goalie can turn towards
     // the ball; its far corner is the reach.
-    let reach = s.catch_l.hypot(s.catch_w / 2.0);
+    let reach = math::hypot(s.catch_l, s.catch_w / 2.0);
     let body = Vec2::polar(1.0, g.body.to_radians());
     let cos_no_turn = std::f64::consts::FRAC_1_SQRT_2; // within 45 degrees of the body: no turn first
     let to_line = (s.goal_test_x - s.ball.x) / s.dir.x;
@@ -389,11 +389,11 @@ fn free_goal_fraction(s: &Scene) -> f64 {
             return;
         }
         let d = rel.norm();
-        let half = if d <= reach { std::f64::consts::FRAC_PI_2 } else { (reach / d).asin() };
+        let half = if d <= reach { std::f64::consts::FRAC_PI_2 } else { math::asin(reach / d) };
         let centre = rel.angle();
         let lim = 89.0f64.to_radians();
-        let lo = s.ball.y + dx * (centre - half).clamp(-lim, lim).tan();
-        let hi = s.ball.y + dx * (centre + half).clamp(-lim, lim).tan();
+        let lo = s.ball.y + dx * math::tan((centre - half).clamp(-lim, lim));
+        let hi = s.ball.y + dx * math::tan((centre + half).clamp(-lim, lim));
         let (lo, hi) = (lo.max(-hw), hi.min(hw));
         if hi > lo {
             iv[n] = (lo, hi);
@@ -401,7 +401,7 @@ fn free_goal_fraction(s: &Scene) -> f64 {
         }
     };
     if let Some(g) = &s.goalie {
-        add(g.pos, s.catch_l.hypot(s.catch_w / 2.0));
+        add(g.pos, math::hypot(s.catch_l, s.catch_w / 2.0));
     }
     for d in s.defenders() {
         add(d.pos, d.reach);
@@ -453,7 +453,7 @@ fn angle_between(a: Vec2, b: Vec2) -> f64 {
     if na == 0.0 || nb == 0.0 {
         return f64::NAN;
     }
-    (a.dot(b) / (na * nb)).clamp(-1.0, 1.0).acos().to_degrees()
+    math::acos((a.dot(b) / (na * nb)).clamp(-1.0, 1.0)).to_degrees()
 }
 
 #[cfg(test)]

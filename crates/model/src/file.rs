@@ -4,6 +4,7 @@
 //! before anything else (a newer file then says "version", not "missing field"), and
 //! every later error can name its field by dotted path (`params.trees.3.left`).
 
+use goalmine_core::math;
 use serde_json::Value;
 
 use crate::error::ModelError;
@@ -273,8 +274,8 @@ fn parse_lda(params: &Value, n: usize) -> R<Body> {
     }
     // the constant parts of the two log densities, folded once
     let c = [
-        priors[0].ln() - 0.5 * (2.0 * std::f64::consts::PI * variances[0]).ln(),
-        priors[1].ln() - 0.5 * (2.0 * std::f64::consts::PI * variances[1]).ln(),
+        math::ln(priors[0]) - 0.5 * math::ln(2.0 * std::f64::consts::PI * variances[0]),
+        math::ln(priors[1]) - 0.5 * math::ln(2.0 * std::f64::consts::PI * variances[1]),
     ];
     Ok(Body::Lda {
         projection,

@@ -28,6 +28,7 @@ mod file;
 
 pub use error::ModelError;
 
+use goalmine_core::math;
 use std::path::Path;
 
 /// The model file version this crate reads.
@@ -236,11 +237,11 @@ impl Model {
                         };
                         a += w * z;
                     }
-                    let h = (a + b1[j]).tanh();
+                    let h = math::tanh(a + b1[j]);
                     o1 += w2[j] * h;
                     o2 += w2[hidden + j] * h;
                 }
-                ((o1 + b2[0]).tanh() - (o2 + b2[1]).tanh()) / 4.0 + 0.5
+                (math::tanh(o1 + b2[0]) - math::tanh(o2 + b2[1])) / 4.0 + 0.5
             }
             Body::Logistic { coef, intercept } => {
                 let mut s = 0.0;
@@ -295,7 +296,7 @@ impl Model {
 
 #[inline]
 fn sigmoid(z: f64) -> f64 {
-    1.0 / (1.0 + (-z).exp())
+    1.0 / (1.0 + math::exp(-z))
 }
 
 /// NumPy's `np.interp`: linear between the points, flat beyond the ends, NaN stays NaN.

@@ -4,7 +4,7 @@
 
 use crate::kick::{self, KickAction, KickState};
 use crate::team::Team;
-use goalmine_core::{normalize_angle, BodyCommand, PlayerType, Vec2};
+use goalmine_core::{math, normalize_angle, BodyCommand, PlayerType, Vec2};
 use goalmine_engine::Observation;
 
 impl Team {
@@ -50,7 +50,7 @@ impl Team {
             return None;
         }
         let diff = normalize_angle(to.angle() - me.body);
-        let allowed = if dist < 1e-6 { std::f64::consts::PI } else { (tolerance / dist).min(1.0).asin().max(0.14) };
+        let allowed = if dist < 1e-6 { std::f64::consts::PI } else { math::asin((tolerance / dist).min(1.0)).max(0.14) };
         if diff.abs() > allowed {
             // Far behind and close: a back dash is cheaper than turning round (v13+ only
             // has dash directions; the old server allows negative power).

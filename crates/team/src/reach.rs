@@ -10,7 +10,7 @@
 //! view: it uses only what a fullstate observation and the parameters sent at
 //! connection hold.
 
-use goalmine_core::{normalize_angle, PlayerState, PlayerType, Profile, Vec2};
+use goalmine_core::{math, normalize_angle, PlayerState, PlayerType, Profile, Vec2};
 use std::f64::consts::PI;
 
 /// Longest horizon of the tables and ball paths (cycles).
@@ -139,7 +139,7 @@ impl ReachModel {
         let diff = normalize_angle(to.angle() - m.body).abs();
         // Close enough in direction if a straight dash passes within the radius,
         // but never demand better than ~12 degrees.
-        let tolerance = (radius / dist).min(1.0).asin().max(0.21);
+        let tolerance = math::asin((radius / dist).min(1.0)).max(0.21);
         if diff <= tolerance {
             return 0;
         }

@@ -11,7 +11,7 @@ use crate::policy::ShootPolicy;
 use crate::preset::{Preset, Skill};
 use crate::reach::ReachModel;
 use crate::situation::{Mode, Situation};
-use goalmine_core::{pitch, state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Rng, Side, Vec2};
+use goalmine_core::{math, pitch, state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Rng, Side, Vec2};
 use goalmine_engine::Observation;
 
 /// A kick made to shoot: the ground truth of intent.
@@ -347,7 +347,7 @@ impl Team {
         }
         let u1 = self.rng.unit().max(1e-12);
         let u2 = self.rng.unit();
-        s * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        s * (-2.0 * math::ln(u1)).sqrt() * math::cos(std::f64::consts::TAU * u2)
     }
 }
 

@@ -32,7 +32,7 @@ pub fn format_float(v: f64) -> String {
     if !v.is_finite() {
         return format!("{v}");
     }
-    let exp = v.abs().log10().floor() as i32;
+    let exp = crate::math::log10(v.abs()).floor() as i32;
     if !(-5..6).contains(&exp) {
         let s = format!("{:.5e}", v);
         return s;

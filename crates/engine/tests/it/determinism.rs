@@ -106,3 +106,20 @@ fn only_one_body_command_and_moves_only_before_kick_off() {
     step_with(&mut w, &[(pid(R, 5), BodyCommand::Move { x: -10.0, y: 5.0 })], &mut Recorder::default());
     assert_eq!(w.player(pid(R, 5)).pos, goalmine_core::Vec2::new(10.0, -5.0));
 }
+
+/// FNV-1a of `bits(play(99, v19, 1500))`, the scripted match above, written on one machine. The
+/// engine alone (no team): when the play crate's pinned log bytes change and this does not,
+/// the change is in the teams or the log writer.
+const PINNED_SCRIPTED_FNV: u64 = 0x9c10_4830_9c63_c4d0;
+
+#[test]
+fn the_same_scripted_match_on_every_machine() {
+    let got = bits(&play(99, Profile::v19(), 1500))
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, &w| (h ^ w).wrapping_mul(0x0100_0000_01b3));
+    assert_eq!(
+        got, PINNED_SCRIPTED_FNV,
+        "the scripted match of seed 99 changed ({got:#018x}). If the engine changed on purpose, pin the new \
+         value and say so in the commit; if nothing changed, a result depends on the machine (docs/DETERMINISM.md)"
+    );
+}

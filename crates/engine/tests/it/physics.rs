@@ -1,5 +1,8 @@
 //! rcss-physics.md 12, items 1-10: ball and player kinematics, noise, stamina.
 
+// Hand-computed truths use std's functions, independent of goalmine_core::math; compared within tolerances.
+#![allow(clippy::disallowed_methods)]
+
 use crate::support::*;
 use goalmine_core::{kinematics, BodyCommand, Profile, Vec2};
 use goalmine_engine::lab::{kick_noise, KickSource};

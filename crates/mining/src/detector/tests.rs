@@ -1,6 +1,9 @@
 //! The detector on hand-made frame streams: goal, catch, out, block,
 //! dribble, own goal, set play, and the no-leakage check.
 
+// Hand-computed truths use std's functions, independent of goalmine_core::math; compared within tolerances.
+#![allow(clippy::disallowed_methods)]
+
 use super::*;
 use crate::features::FEATURE_NAMES;
 use goalmine_core::Vec2;

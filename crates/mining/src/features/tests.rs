@@ -1,5 +1,8 @@
 //! Hand-computed values of the shot variables in simple scenes.
 
+// Hand-computed truths use std's functions, independent of goalmine_core::math; compared within tolerances.
+#![allow(clippy::disallowed_methods)]
+
 use super::*;
 use goalmine_core::{state, Frame, PlayerId, Profile, Side};
 

@@ -30,3 +30,24 @@ fn same_seed_same_result_and_same_log_bytes() {
     assert_eq!(c.seed, 18);
     assert!(kc.frames != ka.frames && rcg_c != rcg_a, "another seed, another match");
 }
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// FNV-1a of the rcg and rcl bytes of `run(17)`, written by this code on one machine. The test
+/// holds on any x86-64 or aarch64 machine because every float the engine, the teams and the log
+/// writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
+const PINNED_LOG_FNV: (u64, u64) = (0xcec8_4254_ee74_3ebb, 0x730a_d4d8_8750_5560);
+
+#[test]
+fn the_same_log_bytes_on_every_machine() {
+    let (_, _, rcg, rcl) = run(17, "det-pin");
+    let got = (fnv1a(&rcg), fnv1a(&rcl));
+    assert_eq!(
+        got, PINNED_LOG_FNV,
+        "the log bytes of seed 17 changed ({got:#018x?}). If the engine, a team or the log writer changed on \
+         purpose, pin the new value and say so in the commit; if nothing changed, a result depends on the \
+         machine, which docs/DETERMINISM.md says it must not"
+    );
+}

@@ -1,6 +1,9 @@
 //! The paper's and Kok's model policies on hand-made scenes, with hand-built
 //! model files whose output is known, and the policy parser.
 
+// Hand-computed truths use std's functions, independent of goalmine_core::math; compared within tolerances.
+#![allow(clippy::disallowed_methods)]
+
 use crate::support::*;
 use goalmine_core::{PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{Observation, World};
