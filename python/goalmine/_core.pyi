@@ -3,7 +3,7 @@
 from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
-__all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info",
+__all__ = ["__version__", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment"]
@@ -25,6 +25,8 @@ class _KickNoiseDict(TypedDict):
 def build_profile() -> Literal["release", "debug"]: ...
 def profile_names() -> list[str]: ...
 def server_params(profile: str) -> dict[str, float | int | bool | str]: ...
+def pitch_geometry() -> list[tuple[str, float]]: ...
+def player_state_bits() -> list[tuple[str, int]]: ...
 def kick_noise(
     profile: str,
     trials: int,

@@ -38,7 +38,7 @@ import pandas as pd
 
 from goalmine.data import feature_names, paper_feature_names
 
-__all__ = ["Analysis", "analyze", "oriented_auc", "roc_auc", "roc_points", "univariate"]
+__all__ = ["Analysis", "analyze", "open_play", "oriented_auc", "roc_auc", "roc_points", "univariate"]
 
 #: How missing values and outliers are handled (written into every summary).
 HANDLING = (
@@ -98,7 +98,8 @@ def _bootstrap_ci(x: np.ndarray, y: np.ndarray, direction: str, n_boot: int,
     return float(lo), float(hi)
 
 
-def _open_play(df: pd.DataFrame, include_set_plays: bool) -> pd.DataFrame:
+def open_play(df: pd.DataFrame, include_set_plays: bool = False) -> pd.DataFrame:
+    """The shots of open play: no own goals, no shoot-out kicks and, unless asked, no set plays."""
     keep = ~df["own_goal"].astype(bool) & ~df["penalty_shootout"].astype(bool)
     if not include_set_plays:
         keep &= ~df["set_play"].astype(bool)
@@ -127,7 +128,7 @@ def univariate(df: pd.DataFrame, *, n_boot: int = 1000, seed: int = 0,
         raise ValueError(f"max_missing must be in [0, 1], got {max_missing}")
     if min_class_rows < 0:
         raise ValueError(f"min_class_rows must be >= 0, got {min_class_rows}")
-    rows = _open_play(df, include_set_plays)
+    rows = open_play(df, include_set_plays)
     y_all = rows["goal"].to_numpy(dtype=np.int8)
     paper = set(paper_feature_names())
     rng = np.random.default_rng(seed)
@@ -179,7 +180,7 @@ def _roc_figures(df: pd.DataFrame, table: pd.DataFrame, out_dir: Path, per_plot:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    rows = _open_play(df, include_set_plays)
+    rows = open_play(df, include_set_plays)
     y_all = rows["goal"].to_numpy(dtype=np.int8)
     ranked = table[np.isfinite(table["auc"])].sort_values("auc", ascending=False)
     paths = []
@@ -228,7 +229,7 @@ def analyze(df: pd.DataFrame, out_dir: str | Path, *, min_auc_distance: float = 
     out.mkdir(parents=True, exist_ok=True)
     table = univariate(df, n_boot=n_boot, seed=seed, min_auc_distance=min_auc_distance,
                        include_set_plays=include_set_plays, max_missing=max_missing, min_class_rows=min_class_rows)
-    rows = _open_play(df, include_set_plays)
+    rows = open_play(df, include_set_plays)
     shots, goals = len(rows), int(rows["goal"].sum())
     table[_COLUMNS].to_csv(out / "summary.csv", index=False)
     figures = _roc_figures(df, table, out, per_plot, include_set_plays) if 0 < goals < shots else []

@@ -371,7 +371,7 @@ def extract_cmd(
                                        sigma=sigma, min_goal_line_speed=min_goal_line_speed))
     shots_path, blocked_path = data.write_shots(ex.shots, output, ex.blocked)
     shots = ex.shots
-    open_play = shots[~shots.own_goal & ~shots.penalty_shootout & ~shots.set_play]
+    open_play = analysis_mod.open_play(shots)
     warnings = sum(len(f["warnings"]) for f in ex.files)
     table = Table(title=f"shots in {len(paths)} log(s)")
     table.add_column("")
@@ -484,6 +484,87 @@ def experiment_cmd(
 
 
 # -- reproduce: the paper end to end --------------------------------------------------------------
+
+
+@app.command("compare")
+def compare_cmd(
+    real: Annotated[list[Path], typer.Argument(help="Real rcssserver game logs or directories of them.")],
+    engine_teams: Annotated[str | None, typer.Option(
+        help="Play a round robin of these presets (comma-separated; one name: it plays itself) with logs, "
+             "as the engine side.")] = None,
+    rounds: Annotated[int, typer.Option(min=1, help="With --engine-teams: each pair meets this many times a side.")] = 5,
+    engine_logs: Annotated[list[Path] | None, typer.Option(help="Engine logs already written (repeatable).")] = None,
+    engine_shots: Annotated[Path | None, typer.Option(
+        help="An engine shots table (Parquet) instead of engine logs; the match and goalie sections are left out.")] = None,
+    model: Annotated[Path | None, typer.Option(help="A model file whose calibration on the real shots to report.")] = None,
+    output: Annotated[Path | None, typer.Option("--output", "-o", help="Write index.html, compare.json and "
+                                                "PNG plots here (and the engine logs under engine-logs/).")] = None,
+    seed: Annotated[int, typer.Option(min=0, help="Base seed of the engine tournament and the bootstraps.")] = 1,
+    profile: Annotated[str, typer.Option(help=f"Parameter profile: {', '.join(_core.profile_names())}.")] = "v19",
+    workers: Annotated[int | None, typer.Option(min=1, help="Threads (default: every core).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the comparison as JSON.")] = False,
+    cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
+) -> None:
+    """The engine next to real logs: P(goal) by reach margin and distance, shot distances, AUCs,
+    the goalie's position, per-match statistics, a model's calibration."""
+    from goalmine import compare
+
+    n_workers = play.default_workers() if workers is None else workers
+    engine_paths: list[Path] = list(engine_logs or [])
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TimeElapsedColumn(), console=err, transient=not err.is_terminal,
+                  disable=not err.is_terminal) as progress:
+        if engine_teams:
+            names = [t.strip() for t in engine_teams.split(",") if t.strip()]
+            names = names * 2 if len(names) == 1 else names
+            total = rounds * len(names) * (len(names) - 1)
+            task = progress.add_task(f"engine: {total} matches of {', '.join(sorted(set(names)))}", total=total)
+            if output is not None:
+                log_dir = output / "engine-logs"
+            else:
+                import tempfile
+
+                log_dir = Path(tempfile.mkdtemp(prefix="goalmine-compare-"))
+            _run(lambda: play.play_tournament(names, rounds, seed, n_workers, profile, log_dir, True,
+                                              lambda done, _t: progress.update(task, completed=done), cycles))
+            engine_paths.append(log_dir)
+        step = progress.add_task("comparing", total=None)
+        result = _run(lambda: compare.compare(
+            real, engine_logs=engine_paths, engine_shots=engine_shots, model=model, out_dir=output,
+            workers=n_workers, seed=seed, progress=lambda text: progress.update(step, description=text)))
+    if as_json:
+        typer.echo(json.dumps(result.to_json_dict(), default=float))
+        return
+    t = Table(title="P(goal) by the goalie's reach margin (open play; 95% Wilson intervals)")
+    for col in ("reach margin", "real", "95% interval", "engine", "95% interval "):
+        t.add_column(col, justify="left" if col == "reach margin" else "right")
+    for row in result.reach_coarse.itertuples():
+        t.add_row(str(row.bin), f"{row.real_goals}/{row.real_shots} = {row.real_rate:.2f}",
+                  f"{row.real_low:.2f}-{row.real_high:.2f}",
+                  f"{row.engine_goals}/{row.engine_shots} = {row.engine_rate:.2f}",
+                  f"{row.engine_low:.2f}-{row.engine_high:.2f}")
+    out.print(t)
+    for check in result.checks:
+        mark = "[green]inside[/]" if check["passed"] else "[red]outside[/]"
+        out.print(f"{check['check']}: engine {check['engine']} {mark} the real 95% interval, {check['real']}",
+                  highlight=False)
+    summary = result.to_json_dict()
+    for who in ("real", "engine"):
+        s = summary[who]
+        out.print(f"{who}: {s['open_play_shots']} open-play shots, goal rate {_fmt_or_dash(s['goal_rate'])}, "
+                  f"{_fmt_or_dash(s['share_within_15m'])} within 15 m, median {_fmt_or_dash(s['median_distance'], 1)} m",
+                  highlight=False)
+    if result.calibration is not None:
+        c = result.calibration
+        out.print(f"model {c['model']} on {c['shots']} real shots: mean predicted {c['mean_predicted']:.3f} vs observed "
+                  f"{c['observed_rate']:.3f}; ECE {c['ece']:.3f} (a calibrated model: <= {c['ece_chance_95']:.3f} in "
+                  f"95% of draws); AUC {c['auc']:.3f}", highlight=False)
+    if output is not None:
+        err.print(f"wrote {output / 'index.html'} and {output / 'compare.json'}", highlight=False)
+
+
+def _fmt_or_dash(v: float | None, digits: int = 2) -> str:
+    return "-" if v is None else f"{v:.{digits}f}"
 
 
 @app.command("reproduce")

@@ -38,6 +38,7 @@ import numpy as np
 import pandas as pd
 
 from goalmine import data, play, report
+from goalmine.analysis import open_play as open_play_shots
 
 __all__ = ["PAPER", "ReproduceConfig", "ReproduceResult", "StepProgress", "run", "tiny_config"]
 
@@ -292,7 +293,7 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
     cfg = res.config
     esc = report.esc
     shots = live.shots
-    open_play = shots[~shots.own_goal & ~shots.set_play & ~shots.penalty_shootout]
+    open_play = open_play_shots(shots)
     per_team = []
     for team in cfg.teams:
         mine = shots[((shots.side == "l") & (shots.left_team == team)) | ((shots.side == "r") & (shots.right_team == team))]

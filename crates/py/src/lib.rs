@@ -61,12 +61,66 @@ fn kick_noise<'py>(
     conversion::kick_noise_dict(py, &report)
 }
 
+/// The fixed pitch geometry (`goalmine_core::pitch`), so that Python never retypes it; the goal
+/// width is a server parameter (`server_params(profile)["goal_width"]`).
+#[pyfunction]
+fn pitch_geometry() -> Vec<(&'static str, f64)> {
+    use goalmine_core::pitch::*;
+    vec![
+        ("length", LENGTH),
+        ("width", WIDTH),
+        ("half_length", HALF_LENGTH),
+        ("half_width", HALF_WIDTH),
+        ("goal_depth", GOAL_DEPTH),
+        ("post_radius", POST_RADIUS),
+        ("penalty_area_length", PENALTY_AREA_LENGTH),
+        ("penalty_area_width", PENALTY_AREA_WIDTH),
+        ("goal_area_length", GOAL_AREA_LENGTH),
+        ("goal_area_width", GOAL_AREA_WIDTH),
+        ("penalty_spot_dist", PENALTY_SPOT_DIST),
+        ("center_circle_r", CENTER_CIRCLE_R),
+        ("corner_arc_r", CORNER_ARC_R),
+    ]
+}
+
+/// The player state bits of a show record (`goalmine_core::state`), as the `*_state` columns of
+/// `read_rcg` hold them.
+#[pyfunction]
+fn player_state_bits() -> Vec<(&'static str, u32)> {
+    use goalmine_core::state::*;
+    vec![
+        ("stand", STAND),
+        ("kick", KICK),
+        ("kick_fault", KICK_FAULT),
+        ("goalie", GOALIE),
+        ("catch", CATCH),
+        ("catch_fault", CATCH_FAULT),
+        ("ball_to_player", BALL_TO_PLAYER),
+        ("player_to_ball", PLAYER_TO_BALL),
+        ("discard", DISCARD),
+        ("lost", LOST),
+        ("ball_collide", BALL_COLLIDE),
+        ("player_collide", PLAYER_COLLIDE),
+        ("tackle", TACKLE),
+        ("tackle_fault", TACKLE_FAULT),
+        ("back_pass", BACK_PASS),
+        ("free_kick_fault", FREE_KICK_FAULT),
+        ("post_collide", POST_COLLIDE),
+        ("foul_charged", FOUL_CHARGED),
+        ("yellow_card", YELLOW_CARD),
+        ("red_card", RED_CARD),
+        ("illegal_defense", ILLEGAL_DEFENSE),
+    ]
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(build_profile, m)?)?;
     m.add_function(wrap_pyfunction!(profile_names, m)?)?;
     m.add_function(wrap_pyfunction!(server_params, m)?)?;
+    m.add_function(wrap_pyfunction!(pitch_geometry, m)?)?;
+    m.add_function(wrap_pyfunction!(player_state_bits, m)?)?;
     m.add_function(wrap_pyfunction!(kick_noise, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcg, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcl, m)?)?;

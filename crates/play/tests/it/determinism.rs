@@ -35,18 +35,35 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
 }
 
-/// FNV-1a of the rcg and rcl bytes of `run(17)`, written by this code on one machine. The test
-/// holds on any x86-64 or aarch64 machine because every float the engine, the teams and the log
-/// writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_LOG_FNV: (u64, u64) = (0xcec8_4254_ee74_3ebb, 0x730a_d4d8_8750_5560);
+/// The full bits of every frame (the logs keep 4 decimals, which hide a last-bit difference for a while).
+fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
+    let mut out = Vec::new();
+    for f in frames {
+        out.extend(f.time.to_le_bytes());
+        for v in [f.ball.pos.x, f.ball.pos.y, f.ball.vel.x, f.ball.vel.y] {
+            out.extend(v.to_bits().to_le_bytes());
+        }
+        for p in &f.players {
+            for v in [p.pos.x, p.pos.y, p.vel.x, p.vel.y, p.body, p.neck, p.stamina] {
+                out.extend(v.to_bits().to_le_bytes());
+            }
+        }
+    }
+    out
+}
+
+/// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
+/// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
+/// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x070a_a5bc_a45c_8881, 0xcec8_4254_ee74_3ebb, 0x730a_d4d8_8750_5560);
 
 #[test]
-fn the_same_log_bytes_on_every_machine() {
-    let (_, _, rcg, rcl) = run(17, "det-pin");
-    let got = (fnv1a(&rcg), fnv1a(&rcl));
+fn the_same_match_and_log_bytes_on_every_machine() {
+    let (_, keep, rcg, rcl) = run(17, "det-pin");
+    let got = (fnv1a(&frame_bits(&keep.frames)), fnv1a(&rcg), fnv1a(&rcl));
     assert_eq!(
-        got, PINNED_LOG_FNV,
-        "the log bytes of seed 17 changed ({got:#018x?}). If the engine, a team or the log writer changed on \
+        got, PINNED_MATCH_FNV,
+        "the match of seed 17 changed (frames, rcg, rcl: {got:#018x?}). If the engine, a team or the log writer changed on \
          purpose, pin the new value and say so in the commit; if nothing changed, a result depends on the \
          machine, which docs/DETERMINISM.md says it must not"
     );
