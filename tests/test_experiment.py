@@ -492,8 +492,9 @@ def test_schedule_feeds_table2() -> None:
     assert (table.a.wins, table.a.losses, table.a.draws) == (1, 1, 2)
 
 
+@pytest.mark.benchmark
 def test_fast() -> None:
-    """100 matches, 10,000 bootstrap resamples: well under a second."""
+    """100 matches, 10,000 bootstrap resamples: well under a second (a timing, so not in the default suite)."""
     import time
 
     rows = paper_like_rows()

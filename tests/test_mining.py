@@ -151,18 +151,23 @@ def test_extract_real_logs_goals_and_catches(tmp_path: Path) -> None:
     assert blocked_path is not None and blocked_path.name == "shots-blocked.parquet"
     back = data.read_shots(shots_path)
     assert len(back) == len(s) and len(data.read_blocked(shots_path)) == len(ex.blocked)
-    try:
-        import polars
-    except ImportError:
-        pass
+
+
+@pytest.mark.parametrize("reader", ["polars", "duckdb"])
+def test_shot_files_read_in_other_parquet_readers(reader: str, tmp_path: Path) -> None:
+    """The dataset contract is plain Parquet: polars and DuckDB read every row and the schema's columns."""
+    from goalmine import play
+
+    lib = pytest.importorskip(reader)
+    s = play.play_tournament_shots(["mid", "strong"], rounds=1, seed=4, workers=2, cycles=1500).shots
+    assert len(s) > 0
+    shots_path, _ = data.write_shots(s, tmp_path / "shots.parquet")
+    if reader == "polars":
+        frame = lib.read_parquet(shots_path)
+        assert frame.height == len(s) and list(frame.columns) == list(data.read_shots(shots_path).columns)
     else:
-        assert polars.read_parquet(shots_path).height == len(s)
-    try:
-        import duckdb
-    except ImportError:
-        pass
-    else:
-        assert duckdb.connect().execute(f"select count(*) from '{shots_path}'").fetchall()[0][0] == len(s)
+        count = lib.connect().execute(f"select count(*), sum(goal) from '{shots_path}'").fetchall()[0]
+        assert count == (len(s), int(s.goal.sum()))
 
 
 @needs_logs

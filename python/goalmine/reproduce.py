@@ -177,13 +177,8 @@ def _best_learner(shots_path: Path, cfg: ReproduceConfig) -> tuple[str, dict[str
 
 def _experiment(name: str, a: str, b: str, a_name: str, b_name: str, cfg: ReproduceConfig, out: Path,
                 progress: StepProgress) -> dict[str, Any]:
-    import importlib
-
     from goalmine import experiment
-
-    # The experiment runner (goalmine.experiment_run, the shoot policies' part of goalmine), looked up
-    # at run time: a build without it runs every step before the experiments.
-    run_experiment = importlib.import_module("goalmine.experiment_run").run_experiment
+    from goalmine.experiment_run import run_experiment
 
     advance = progress(f"(e) {name}: {a_name} vs {b_name}, {cfg.experiment_matches} matches", cfg.experiment_matches)
     rows = run_experiment(a, b, team=cfg.experiment_team, matches=cfg.experiment_matches, profile=cfg.profile,
@@ -253,7 +248,7 @@ def _detection_section(q: play.DetectionQuality) -> str:
         "that ended in the goalie's hands, the goal or over the line: shots by the paper's rule, which knows no "
         "intent, so precision against intent cannot reach 1 without leaving the paper's definition (the paper: "
         "\"we do not know exactly when an agent kicks the ball towards the opponent's goal\").</p>")
-    return report.section("Shot detection against the teams' intents (issue 5)", text,
+    return report.section("Shot detection against the teams' intents", text,
                           _table(["measure", "value", "over"], rows), fates, missed, unmatched)
 
 
@@ -452,11 +447,7 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
                  ("experiment2", f"paper:{best_path}", f"paper:{mlp}", f"paper ({best})", "paper (MLP)")]
         for key, a, b, a_name, b_name in plans:
             t0 = time.perf_counter()
-            try:
-                res.experiments[key] = _experiment(key, a, b, a_name, b_name, config, out / key, prog)
-            except ImportError as e:
-                notes.append(f"{key} not run: the experiment runner is not available in this build ({e}).")
-                break
+            res.experiments[key] = _experiment(key, a, b, a_name, b_name, config, out / key, prog)
             seconds[f"(e) {key}"] = time.perf_counter() - t0
     else:
         notes.append("The experiments were not run (run_experiments=False).")

@@ -172,38 +172,6 @@ fn goalie_far_from_the_path_is_beaten() {
 }
 
 #[test]
-#[ignore = "timing probe, run by hand with --release --nocapture"]
-fn timing_probe() {
-    let p = Profile::v19();
-    let mut pl = vec![(Side::Left, 11, Vec2::new(48.0, -3.0), 10.0), (Side::Right, 1, Vec2::new(51.5, -1.0), 180.0)];
-    for k in 2..=11u8 {
-        pl.push((Side::Right, k, Vec2::new(30.0 + f64::from(k) * 2.0, f64::from(k) - 6.0), 0.0));
-        pl.push((Side::Left, k.max(2) - 1 + 1, Vec2::new(20.0, 0.0), 0.0));
-    }
-    let f = frame(&pl, Vec2::new(48.9, -3.1));
-    let ctx = ShotContext::new(&f, PlayerId::new(Side::Left, 11), f.ball.pos, Vec2::new(1.95, -0.28), &p);
-    let n = 200_000;
-    let t = std::time::Instant::now();
-    let mut acc = 0.0;
-    for _ in 0..n {
-        acc += Scene::new(std::hint::black_box(&ctx)).ball.x;
-    }
-    eprintln!("scene: {:.0} ns", t.elapsed().as_nanos() as f64 / n as f64);
-    let scene = Scene::new(&ctx);
-    for feat in FEATURES.iter() {
-        let t = std::time::Instant::now();
-        for _ in 0..n {
-            acc += (feat.compute)(std::hint::black_box(&scene));
-        }
-        let ns = t.elapsed().as_nanos() as f64 / n as f64;
-        if ns > 5.0 {
-            eprintln!("{}: {ns:.0} ns", feat.name);
-        }
-    }
-    assert!(acc.is_finite() || acc.is_nan());
-}
-
-#[test]
 fn many_kicks_from_one_scene_match_single_calls() {
     let p = Profile::v19();
     let f = frame(
