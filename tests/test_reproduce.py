@@ -227,15 +227,22 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
     fake.run_experiment = run_experiment  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "goalmine.experiment_run", fake)
     res = reproduce.run(reproduce.tiny_config(run_experiments=True, experiment_matches=4, seed=3), tmp_path / "r")
-    assert [c["matches"] for c in calls] == [4, 4] and all(c["seed"] == 3 and c["team"] == "mid" for c in calls)
+    # experiment 1, experiment 2, then experiment 1 with Kok's four other thresholds
+    assert [c["matches"] for c in calls] == [4] * 6 and all(c["seed"] == 3 and c["team"] == "mid" for c in calls)
     mlp = str((tmp_path / "r" / "models" / "paper-mlp.json").resolve())
+    lda = (tmp_path / "r" / "models" / "kok-lda.json").resolve()
     assert calls[0]["a"] == f"paper:{mlp}"
-    assert calls[0]["b"] == f"kok:{(tmp_path / 'r' / 'models' / 'kok-lda.json').resolve()}"
+    assert calls[0]["b"] == f"kok:{lda}?threshold=0.5"
+    assert [c["b"] for c in calls[2:]] == [f"kok:{lda}?threshold={t}" for t in ("0.6", "0.7", "0.8", "0.9")]
+    assert all(c["a"] == f"paper:{mlp}" for c in calls[2:])
+    assert [r["threshold"] for r in res.kok_sweep] == [0.5, 0.6, 0.7, 0.8, 0.9]
+    assert res.kok_sweep[0]["dir"] == "experiment1" and res.kok_sweep[1]["dir"] == "kok-sweep/threshold-0.6"
     assert calls[1]["a"] == f"paper:{(tmp_path / 'r' / 'models' / (res.best_learner + '.json')).resolve()}"
     assert calls[1]["b"] == f"paper:{mlp}"
     assert set(res.experiments) == {"experiment1", "experiment2"}
     assert res.experiments["experiment1"]["results"]["a"]["goals"] == 0 + 1 + 2 + 0
     page = res.index.read_text()
     assert "Experiment 1" in page and "Experiment 2" in page and "Verdict" in page
+    assert "Experiment 1 for each Kok threshold" in page and "kok-sweep/threshold-0.9/table.md" in page
     assert experiment.PAPER_TABLE2.a.name in page, "the paper's Table 2 beside ours"
     assert (tmp_path / "r" / "experiment1" / "table.md").exists()

@@ -615,6 +615,9 @@ def reproduce_cmd(
         a, b = exp["results"]["a"], exp["results"]["b"]
         table.add_row(f"{key}: goals {exp['a_name']} - {exp['b_name']}", f"{a['goals']} - {b['goals']}",
                       f"{PAPER_TABLE2.a.goals} - {PAPER_TABLE2.b.goals}" if key == "experiment1" else "")
+    for r in result.kok_sweep[1:]:
+        table.add_row(f"experiment1, Kok threshold {r['threshold']:g}: goals/match paper - kok",
+                      f"{r['paper_goals_per_match']:.2f} - {r['kok_goals_per_match']:.2f}", "")
     table.add_row("seconds", f"{result.seconds['total']:.0f}", "")
     out.print(table)
     for n in result.notes:

@@ -70,6 +70,10 @@ class ReproduceConfig:
     """Bootstrap resamples of the AUC intervals (analysis and evaluation)."""
     experiment_matches: int = 100
     experiment_team: str = "mid"
+    kok_thresholds: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9)
+    """Kok's policy's thresholds: the first is experiment 1's (0.5 is ours, not a number of Kok et al.'s
+    paper); experiment 1 is re-run with each of the others, so that the comparison never rests on one
+    baseline setting."""
     run_experiments: bool = True
     cycles: int | None = None
     """Normal time of each tournament match (None: the profile's 6000; tests shorten it)."""
@@ -109,6 +113,9 @@ class ReproduceResult:
     evaluation: list[dict[str, Any]]
     best_learner: str
     experiments: dict[str, dict[str, Any]] = field(default_factory=dict)
+    kok_sweep: list[dict[str, Any]] = field(default_factory=list)
+    """Experiment 1 per Kok threshold: ``threshold``, Kok's and the paper's kicks, goals and effectiveness
+    per match, the pair-level Wilcoxon p of the goals, and the run's directory."""
     seconds: dict[str, float] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
 
@@ -118,7 +125,8 @@ class ReproduceResult:
             "index": str(self.index), "config": asdict(self.config), "matches": self.matches, "shots": self.shots,
             "shots_per_match": self.shots / self.matches if self.matches else None, "goal_rate": self.goal_rate,
             "detection": self.detection.to_dict(), "selected": self.selected, "evaluation": self.evaluation,
-            "best_learner": self.best_learner, "experiments": self.experiments, "seconds": self.seconds,
+            "best_learner": self.best_learner, "experiments": self.experiments, "kok_sweep": self.kok_sweep,
+            "seconds": self.seconds,
             "notes": self.notes, "paper": PAPER,
         }
 
@@ -188,6 +196,44 @@ def _experiment(name: str, a: str, b: str, a_name: str, b_name: str, cfg: Reprod
     table = experiment.table2(rows, a_name, b_name)
     return {"a": a, "b": b, "a_name": a_name, "b_name": b_name, "dir": out.name, "results": results,
             "table2": asdict(table)}
+
+
+def _kok_sweep(experiment1: dict[str, Any], mlp: str, lda: str, cfg: ReproduceConfig, out: Path,
+               progress: StepProgress) -> list[dict[str, Any]]:
+    """Experiment 1 again for each of ``cfg.kok_thresholds`` but the first, which is experiment 1's own."""
+    rows = []
+    for k, t in enumerate(cfg.kok_thresholds):
+        if k == 0:
+            exp, where = experiment1, experiment1["dir"]
+        else:
+            name = f"threshold-{t:g}"
+            exp = _experiment(f"Kok threshold {t:g}", f"paper:{mlp}", f"kok:{lda}?threshold={t:g}", "paper (MLP)",
+                              f"kok (LDA, threshold {t:g})", cfg, out / name, progress)
+            where = f"{out.name}/{name}"
+        a, b = exp["table2"]["a"], exp["table2"]["b"]
+        wilcoxon = exp["results"]["tests"].get("goals_wilcoxon_pairs", {})
+        rows.append({"threshold": t, "dir": where, "kok_kicks_per_match": b["kicks_mean"],
+                     "kok_goals_per_match": b["goals_mean"], "kok_effectiveness": b["effectiveness"],
+                     "paper_kicks_per_match": a["kicks_mean"], "paper_goals_per_match": a["goals_mean"],
+                     "paper_effectiveness": a["effectiveness"], "goals_p_value": wilcoxon.get("p_value")})
+    return rows
+
+
+def _kok_sweep_section(res: ReproduceResult) -> str:
+    cfg = res.config
+    rows = [[f"{r['threshold']:g}", r["kok_kicks_per_match"], r["kok_goals_per_match"], r["kok_effectiveness"],
+             r["paper_kicks_per_match"], r["paper_goals_per_match"], r["paper_effectiveness"],
+             _fmt(r["goals_p_value"], ".3g"), f"<a href='{r['dir']}/table.md'>{r['dir']}</a>"] for r in res.kok_sweep]
+    head = ["Kok threshold", "Kok kicks/match", "Kok goals/match", "Kok effectiveness", "paper kicks/match",
+            "paper goals/match", "paper effectiveness", "goals p (Wilcoxon, pairs)", "table"]
+    return report.section(
+        "(e) Experiment 1 for each Kok threshold",
+        f"<p>The paper's policy (MLP) against Kok's LDA policy with each threshold, {cfg.experiment_matches} "
+        f"matches each, the same seeds as experiment 1. The paper does not give Kok's threshold; 0.5 (experiment 1) "
+        f"is ours. The paper's LDA team took 2.6 kicks per match at 21 % effectiveness. Command: <code>goalmine "
+        f"experiment --a paper:MLP --b 'kok:LDA?threshold=T' --team {report.esc(cfg.experiment_team)} --matches "
+        f"{cfg.experiment_matches} --seed {cfg.seed}</code>.</p>",
+        report.html_table(head, [[_fmt(v) if not isinstance(v, str) else v for v in r] for r in rows]))
 
 
 # -- the report ---------------------------------------------------------------------------------
@@ -371,6 +417,8 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
                 _table2_html(exp, paper),
                 _table(["test", "statistic", "p-value", "reading"], test_rows),
                 f"<p><b>Verdict.</b> {esc(results.get('verdict', ''))}</p>"))
+    if res.kok_sweep:
+        parts.append(_kok_sweep_section(res))
     page = out / "index.html"
     page.write_text(report.html_page("goalmine: the goal-scoring paper, reproduced", parts))
     return page
@@ -443,12 +491,16 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
     if config.run_experiments:
         mlp, lda, best_path = (str(model_paths["paper-mlp"].resolve()), str(model_paths["kok-lda"].resolve()),
                                str(model_paths[best].resolve()))
-        plans = [("experiment1", f"paper:{mlp}", f"kok:{lda}", "paper (MLP)", "kok (LDA)"),
+        kok = f"kok:{lda}?threshold={config.kok_thresholds[0]:g}"
+        plans = [("experiment1", f"paper:{mlp}", kok, "paper (MLP)", "kok (LDA)"),
                  ("experiment2", f"paper:{best_path}", f"paper:{mlp}", f"paper ({best})", "paper (MLP)")]
         for key, a, b, a_name, b_name in plans:
             t0 = time.perf_counter()
             res.experiments[key] = _experiment(key, a, b, a_name, b_name, config, out / key, prog)
             seconds[f"(e) {key}"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        res.kok_sweep = _kok_sweep(res.experiments["experiment1"], mlp, lda, config, out / "kok-sweep", prog)
+        seconds["(e) Kok threshold sweep"] = time.perf_counter() - t0
     else:
         notes.append("The experiments were not run (run_experiments=False).")
     seconds["total"] = time.perf_counter() - t_all
