@@ -35,18 +35,16 @@ def test_feature_names_are_the_rust_table() -> None:
     assert list(table["name"]) == names and table["unit"].str.len().min() > 0
 
 
-def test_roc_auc_by_hand() -> None:
+def test_oriented_auc_by_hand() -> None:
     y = np.array([0, 0, 1, 1])
-    assert analysis.roc_auc(np.array([1.0, 2.0, 3.0, 4.0]), y) == 1.0
+    assert analysis.oriented_auc(np.array([1.0, 2.0, 3.0, 4.0]), y) == (1.0, "+")
     # Pairs (pos, neg): (2,1) yes, (2,3) no, (4,1) yes, (4,3) yes -> 3/4.
-    assert analysis.roc_auc(np.array([1.0, 3.0, 2.0, 4.0]), y) == 0.75
+    assert analysis.oriented_auc(np.array([1.0, 3.0, 2.0, 4.0]), y) == (0.75, "+")
     # Ties count half.
-    assert analysis.roc_auc(np.array([1.0, 1.0, 1.0, 1.0]), y) == 0.5
+    assert analysis.oriented_auc(np.array([1.0, 1.0, 1.0, 1.0]), y) == (0.5, "+")
     assert analysis.oriented_auc(np.array([4.0, 3.0, 2.0, 1.0]), y) == (1.0, "-")
-    assert np.isnan(analysis.roc_auc(np.array([1.0, 2.0]), np.array([1, 1])))
-    fpr, tpr = analysis.roc_points(np.array([1.0, 3.0, 2.0, 4.0]), y)
-    assert list(fpr) == [0.0, 0.0, 0.5, 0.5, 1.0] and list(tpr) == [0.0, 0.5, 0.5, 1.0, 1.0]
-    assert float(np.sum(np.diff(fpr) * (tpr[1:] + tpr[:-1]) / 2)) == 0.75  # trapezoids = AUC
+    auc, direction = analysis.oriented_auc(np.array([1.0, 2.0]), np.array([1, 1]))
+    assert np.isnan(auc) and direction == "+"
 
 
 def _synthetic(n: int = 400, seed: int = 3) -> pd.DataFrame:

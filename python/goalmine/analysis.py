@@ -36,9 +36,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from goalmine import metrics
 from goalmine.data import feature_names, paper_feature_names
 
-__all__ = ["Analysis", "analyze", "open_play", "oriented_auc", "roc_auc", "roc_points", "univariate"]
+__all__ = ["Analysis", "analyze", "open_play", "oriented_auc", "univariate"]
 
 #: How missing values and outliers are handled (written into every summary).
 HANDLING = (
@@ -47,55 +48,30 @@ HANDLING = (
     "variable exists. Outliers: median and 1st/99th percentiles use all values; mean and std are computed after "
     "winsorising at the 1st and 99th percentiles; the AUC is rank-based (Mann-Whitney), so an outlier weighs like any "
     "other value. AUC is oriented: direction `+` means larger values go with goals; for `-` the AUC of the negated "
-    "variable is reported. The 95% CI is the percentile bootstrap over shots, with the full-sample orientation."
+    "variable is reported. The 95% CI is the percentile bootstrap resampling goals and misses separately (the "
+    "evaluation's interval, goalmine.metrics.bootstrap_auc_ci), with the full-sample orientation."
 )
 
 
-def roc_auc(scores: np.ndarray, labels: np.ndarray) -> float:
-    """ROC AUC of `scores` for binary `labels` (Mann-Whitney, ties count half); NaN if a class is absent."""
-    labels = labels.astype(bool)
-    n1 = int(labels.sum())
-    n0 = labels.size - n1
-    if n1 == 0 or n0 == 0:
-        return float("nan")
-    ranks = pd.Series(scores).rank(method="average").to_numpy()
-    return float((ranks[labels].sum() - n1 * (n1 + 1) / 2.0) / (n1 * n0))
-
-
-def roc_points(scores: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(false positive rates, true positive rates) of the ROC curve, one point per distinct score, from (0, 0)."""
-    labels = labels.astype(bool)
-    order = np.argsort(-scores, kind="mergesort")
-    s, y = scores[order], labels[order]
-    tp, fp = np.cumsum(y), np.cumsum(~y)
-    last = np.r_[np.nonzero(np.diff(s))[0], s.size - 1] if s.size else np.array([], dtype=int)
-    n1, n0 = max(int(y.sum()), 1), max(int((~y).sum()), 1)
-    return np.r_[0.0, fp[last] / n0], np.r_[0.0, tp[last] / n1]
-
-
 def oriented_auc(scores: np.ndarray, labels: np.ndarray) -> tuple[float, str]:
-    """(max(AUC, 1 - AUC), ``"+"`` if larger values mean goals else ``"-"``)."""
-    auc = roc_auc(scores, labels)
-    if np.isnan(auc):
-        return auc, "+"
+    """(max(AUC, 1 - AUC), ``"+"`` if larger values mean goals else ``"-"``); (NaN, "+") without both classes.
+
+    The AUC is :func:`goalmine.metrics.roc_auc`, the one every report uses."""
+    y = np.asarray(labels)
+    if y.size == 0 or y.min() == y.max():
+        return float("nan"), "+"
+    auc = metrics.roc_auc(y, scores)
     return (auc, "+") if auc >= 0.5 else (1.0 - auc, "-")
 
 
 def _bootstrap_ci(x: np.ndarray, y: np.ndarray, direction: str, n_boot: int,
                   rng: np.random.Generator) -> tuple[float, float]:
-    if n_boot <= 0 or x.size < 2:
+    """The evaluation's interval (:func:`goalmine.metrics.bootstrap_auc_ci`, resampling within each class)
+    of the oriented variable; its seed is drawn from ``rng``, so a whole table is one seed."""
+    if n_boot < 10 or min(int(y.sum()), int(y.size - y.sum())) < 2:
         return float("nan"), float("nan")
     s = x if direction == "+" else -x
-    aucs = []
-    for _ in range(n_boot):
-        idx = rng.integers(0, x.size, x.size)
-        a = roc_auc(s[idx], y[idx])
-        if not np.isnan(a):
-            aucs.append(a)
-    if len(aucs) < max(10, n_boot // 10):
-        return float("nan"), float("nan")
-    lo, hi = np.percentile(aucs, [2.5, 97.5])
-    return float(lo), float(hi)
+    return metrics.bootstrap_auc_ci(y, s, n_boot=n_boot, seed=int(rng.integers(0, 2**63)))
 
 
 def open_play(df: pd.DataFrame, include_set_plays: bool = False) -> pd.DataFrame:
@@ -193,7 +169,7 @@ def _roc_figures(df: pd.DataFrame, table: pd.DataFrame, out_dir: Path, per_plot:
             x = rows[name].to_numpy(dtype=float)
             ok = np.isfinite(x)
             s = x[ok] if r["direction"] == "+" else -x[ok]
-            fpr, tpr = roc_points(s, y_all[ok])
+            fpr, tpr, _ = metrics.roc_curve_points(y_all[ok], s)
             ax.plot(fpr, tpr, linewidth=1.5, label=f"{name} ({r['direction']}) AUC {r['auc']:.3f}")
         ax.set_xlabel("false positive rate")
         ax.set_ylabel("true positive rate")
