@@ -37,3 +37,14 @@ def test_only_shot_variables_can_be_features(tmp_path: Path) -> None:
         if leaky in shots.frame.columns:
             with pytest.raises(DatasetError, match="unknown feature"):
                 resolve_features(leaky, shots)
+
+
+def test_the_command_line_loads_no_heavy_library_until_a_command_needs_it() -> None:
+    """`goalmine --help` and `goalmine version` must start at once: importing the CLI (and running
+    `version`) loads none of numpy, pandas, pyarrow, matplotlib, scipy or scikit-learn."""
+    heavy = ("numpy", "pandas", "pyarrow", "matplotlib", "scipy", "sklearn")
+    probe = ("import sys\nsys.argv = ['goalmine', 'version']\nfrom goalmine.cli import main\n"
+             "try:\n    main()\nexcept SystemExit:\n    pass\n"
+             f"print(sorted(m for m in {heavy!r} if m in sys.modules))")
+    run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert run.stdout.strip().splitlines()[-1] == "[]", run.stdout

@@ -6,9 +6,13 @@ server parameters of the built-in profiles, and the error classes.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 from goalmine import _core
 from goalmine.errors import EngineError, GoalmineError, ParamError
-from goalmine.physics import KickNoiseReport, kick_noise
+
+if TYPE_CHECKING:
+    from goalmine.physics import KickNoiseReport, kick_noise
 
 __version__: str = _core.__version__
 
@@ -38,3 +42,13 @@ def profile_names() -> list[str]:
 def server_params(profile: str = "v19") -> dict[str, float | int | bool | str]:
     """Every server parameter of a built-in profile, in rcssserver's names."""
     return _core.server_params(profile)
+
+
+def __getattr__(name: str) -> Any:
+    # The kick-noise report needs numpy: loaded on first use, so that `import goalmine` (and the
+    # command line) stays light.
+    if name in ("KickNoiseReport", "kick_noise"):
+        from goalmine import physics
+
+        return getattr(physics, name)
+    raise AttributeError(f"module 'goalmine' has no attribute {name!r}")

@@ -3,12 +3,13 @@
 from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
-__all__ = ["__version__", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "read_rcg", "read_rcl", "log_info",
+__all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment"]
 
 __version__: str
+DEFAULT_MIN_GOAL_LINE_SPEED: float
 
 class _KickNoiseDict(TypedDict):
     profile: str

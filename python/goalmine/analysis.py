@@ -38,6 +38,7 @@ import pandas as pd
 
 from goalmine import metrics
 from goalmine.data import feature_names, paper_feature_names
+from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS, selection_rule
 
 __all__ = ["Analysis", "analyze", "open_play", "oriented_auc", "univariate"]
 
@@ -82,20 +83,8 @@ def open_play(df: pd.DataFrame, include_set_plays: bool = False) -> pd.DataFrame
     return df[keep]
 
 
-#: Selection defaults: a variable with more than this fraction of its values missing, or fewer
-#: non-missing rows than this in either class, is not selectable whatever its AUC.
-MAX_MISSING, MIN_CLASS_ROWS = 0.9, 30
-
-
-def selection_rule(min_auc_distance: float, max_missing: float, min_class_rows: int) -> str:
-    """The selection rule in words (written into every summary)."""
-    return (f"Selection: keep a variable when |AUC - 0.5| >= {min_auc_distance}, at most {100 * max_missing:g}% of its "
-            f"values are missing and each class (goal, no goal) has at least {min_class_rows} rows where it exists; "
-            "`dropped_why` says which test a dropped variable failed.")
-
-
 def univariate(df: pd.DataFrame, *, n_boot: int = 1000, seed: int = 0,
-               min_auc_distance: float = 0.05, include_set_plays: bool = False,
+               min_auc_distance: float = MIN_AUC_DISTANCE, include_set_plays: bool = False,
                max_missing: float = MAX_MISSING, min_class_rows: int = MIN_CLASS_ROWS) -> pd.DataFrame:
     """One row per shot variable: statistics, oriented AUC with its CI, and
     whether the selection keeps it (see :func:`selection_rule`; ``dropped_why``
@@ -197,7 +186,7 @@ _COLUMNS = ["variable", "paper", "n", "missing_pct", "mean", "std", "median", "p
             "direction", "n_goal", "n_no_goal", "selected", "dropped_why"]
 
 
-def analyze(df: pd.DataFrame, out_dir: str | Path, *, min_auc_distance: float = 0.05, n_boot: int = 1000,
+def analyze(df: pd.DataFrame, out_dir: str | Path, *, min_auc_distance: float = MIN_AUC_DISTANCE, n_boot: int = 1000,
             seed: int = 0, per_plot: int = 6, include_set_plays: bool = False, max_missing: float = MAX_MISSING,
             min_class_rows: int = MIN_CLASS_ROWS) -> Analysis:
     """Writes ``summary.csv``, ``summary.md``, ``roc_NN.png`` and ``index.html`` into `out_dir`."""

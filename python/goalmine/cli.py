@@ -6,7 +6,7 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, TypeVar, cast
+from typing import TYPE_CHECKING, Annotated, TypeVar, cast
 
 import typer
 from rich.console import Console
@@ -16,11 +16,13 @@ from rich.table import Table
 
 from goalmine import _core
 from goalmine.errors import GoalmineError
-from goalmine import logs
-from goalmine import play
-from goalmine.physics import DEFAULT_DISTANCES, KickSource, kick_noise, plot_kick_noise
-from goalmine import analysis as analysis_mod
-from goalmine import data
+from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS
+
+if TYPE_CHECKING:
+    from goalmine import play
+
+# Each command imports the modules it needs (numpy, pandas, pyarrow, matplotlib behind them) when it
+# runs, so that `goalmine --help`, `goalmine version` and every command start at once.
 
 app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
@@ -76,6 +78,8 @@ def kick_noise_cmd(
     plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of the curves to this file.")] = None,
 ) -> None:
     """Lateral spread of a full kick at 5..40 m: engine std vs Kok's sigma(d) and the refit."""
+    from goalmine.physics import DEFAULT_DISTANCES, KickSource, kick_noise, plot_kick_noise
+
     with _step(f"kicking {trials} balls ({profile}, {source})"):
         # `source` is validated in Rust, so that there is one error path; cast only narrows the type.
         report = _run(lambda: kick_noise(profile, trials, seed, DEFAULT_DISTANCES, cast(KickSource, source)))
@@ -104,6 +108,8 @@ def log_info_cmd(
     lenient: Annotated[bool, typer.Option(help="Skip malformed records with a warning instead of failing.")] = False,
 ) -> None:
     """Version, teams, score, frames, cycles, goals, kicks, catches, tackles and warnings of each log."""
+    from goalmine import logs
+
     failed = False
     for path in files:
         try:
@@ -135,6 +141,8 @@ def presets_cmd(
     as_json: Annotated[bool, typer.Option("--json", help='Print [{"name":..,"description":..}] instead of a table.')] = False,
 ) -> None:
     """The team presets, weakest first, with a one-line description each."""
+    from goalmine import play
+
     all_presets = play.presets()
     if as_json:
         typer.echo(json.dumps([{"name": p.name, "description": p.description} for p in all_presets]))
@@ -185,6 +193,8 @@ def match_cmd(
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
 ) -> None:
     """Play a full match (6000 cycles, two halves) and print the score and team statistics."""
+    from goalmine import play
+
     with _step(f"playing {left} vs {right} (seed {seed})"):
         result = _run(lambda: play.play_match(left, right, seed, profile, log, gzip, cycles))
     if as_json:
@@ -214,6 +224,8 @@ def tournament_cmd(
              "teams' shot intents.")] = None,
 ) -> None:
     """Round robin between presets in parallel: progress, standings, per-match rows to Parquet."""
+    from goalmine import data, play
+
     names = [t.strip() for t in teams.split(",") if t.strip()]
     n_workers = play.default_workers() if workers is None else workers
     total = rounds * len(names) * (len(names) - 1)
@@ -353,9 +365,12 @@ def extract_cmd(
     min_goal_line_speed: Annotated[float, typer.Option(
         help="A kick at the goal counts only if its noise-free ball would still move this fast (m/cycle) when it "
              "reaches the goal line (speed - 0.06 x distance): drops passes and long balls that merely head at "
-             "the goal. 0: the paper's rule as written.")] = data.DEFAULT_MIN_GOAL_LINE_SPEED,
+             "the goal. 0: the paper's rule as written.")] = _core.DEFAULT_MIN_GOAL_LINE_SPEED,
 ) -> None:
     """Find the shots of game logs (the paper's rule) and write them, with their variables, as Parquet."""
+    from goalmine import analysis as analysis_mod
+    from goalmine import data
+
     paths = data.expand_log_paths(logs_)
     if not paths:
         err.print("[bold red]error[/]: no game logs (.rcg, .rcg.gz) found", highlight=False)
@@ -406,16 +421,19 @@ def analyze_cmd(
     output: Annotated[Path, typer.Option("-o", "--output", help="Directory for summary.md, summary.csv, PNGs, "
                                          "index.html.")] = Path("analysis"),
     min_auc_distance: Annotated[float, typer.Option(min=0.0, max=0.5, help="Keep a variable when |AUC - 0.5| is at "
-                                                    "least this.")] = 0.05,
+                                                    "least this.")] = MIN_AUC_DISTANCE,
     bootstrap: Annotated[int, typer.Option(min=0, help="Bootstrap resamples for the AUC's 95% CI.")] = 1000,
     seed: Annotated[int, typer.Option(min=0, help="Seed of the bootstrap.")] = 0,
     include_set_plays: Annotated[bool, typer.Option(help="Also analyse set-play kicks.")] = False,
     max_missing: Annotated[float, typer.Option(min=0.0, max=1.0, help="A variable with more than this fraction of "
-                                               "its values missing is not selectable.")] = analysis_mod.MAX_MISSING,
+                                               "its values missing is not selectable.")] = MAX_MISSING,
     min_class_rows: Annotated[int, typer.Option(min=0, help="A variable with fewer non-missing rows than this in "
-                                                "either class is not selectable.")] = analysis_mod.MIN_CLASS_ROWS,
+                                                "either class is not selectable.")] = MIN_CLASS_ROWS,
 ) -> None:
     """Univariate analysis (the paper's III.B): statistics, oriented ROC AUC with CI, ROC figures, selection."""
+    from goalmine import analysis as analysis_mod
+    from goalmine import data
+
     try:
         df = data.read_shots(shots)
     except (OSError, ValueError) as e:
@@ -457,6 +475,8 @@ def experiment_cmd(
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
 ) -> None:
     """The paper's experiment: A vs B on paired seeds; Table 2, 95% CIs and tests, per-match rows."""
+    from goalmine import play
+
     from goalmine import experiment
     from goalmine.experiment_run import policy_label, run_and_write
 
@@ -507,6 +527,7 @@ def compare_cmd(
 ) -> None:
     """The engine next to real logs: P(goal) by reach margin and distance, shot distances, AUCs,
     the goalie's position, per-match statistics, a model's calibration."""
+    from goalmine import play
     from goalmine import compare
 
     n_workers = play.default_workers() if workers is None else workers

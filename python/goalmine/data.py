@@ -61,7 +61,7 @@ __all__ = [
 SCHEMA_VERSION = "1"
 #: The shot detector's default minimum ball speed at the goal line (m/cycle; the Rust
 #: ``DEFAULT_MIN_GOAL_LINE_SPEED``; 0: the paper's rule as written).
-DEFAULT_MIN_GOAL_LINE_SPEED = 0.5
+DEFAULT_MIN_GOAL_LINE_SPEED: float = _core.DEFAULT_MIN_GOAL_LINE_SPEED
 
 _PROVENANCE: tuple[tuple[str, pa.DataType], ...] = (
     ("source", pa.string()),

@@ -39,6 +39,7 @@ import pandas as pd
 
 from goalmine import data, play, report
 from goalmine.analysis import open_play as open_play_shots
+from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS, selection_rule
 
 __all__ = ["PAPER", "ReproduceConfig", "ReproduceResult", "StepProgress", "run", "tiny_config"]
 
@@ -369,7 +370,8 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
     n_paper_kept = int((kept["paper"] & kept["selected"]).sum())
     parts.append(report.section(
         "(b) Univariate analysis (the paper's III.B, Fig. 1)",
-        f"<p>{len(res.selected)} of {len(kept)} variables kept (|AUC - 0.5| >= 0.05, with <= 90 % missing and >= 30 rows per class; on the training matches); of the paper's {n_paper} raw "
+        f"<p>{len(res.selected)} of {len(kept)} variables kept ({esc(selection_rule(MIN_AUC_DISTANCE, MAX_MISSING, MIN_CLASS_ROWS))} "
+        f"On the training matches.) Of the paper's {n_paper} raw "
         f"variables, {n_paper_kept} kept. The paper kept {PAPER['selected']} of its {PAPER['variables']}. Full "
         f"report: <a href='analysis/index.html'>analysis/index.html</a>. Command: <code>goalmine analyze "
         f"shots.parquet --bootstrap {cfg.n_boot} --seed {cfg.seed} -o analysis</code>.</p>",

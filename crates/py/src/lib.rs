@@ -116,6 +116,8 @@ fn player_state_bits() -> Vec<(&'static str, u32)> {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The shot detector's default, so that Python (and the command line's help) never retypes it.
+    m.add("DEFAULT_MIN_GOAL_LINE_SPEED", goalmine_mining::DEFAULT_MIN_GOAL_LINE_SPEED)?;
     m.add_function(wrap_pyfunction!(build_profile, m)?)?;
     m.add_function(wrap_pyfunction!(profile_names, m)?)?;
     m.add_function(wrap_pyfunction!(server_params, m)?)?;
