@@ -63,13 +63,8 @@ def wilson_interval(successes: int, trials: int, level: float = 0.95) -> Interva
         )
     if trials == 0:
         return None
-    z = _z(level)
-    p = successes / trials
-    denominator = 1.0 + z * z / trials
-    centre = (p + z * z / (2 * trials)) / denominator
-    half = z * math.sqrt(p * (1.0 - p) / trials + z * z / (4 * trials * trials)) / denominator
-    # Clamp rounding residue only: at p = 0 the exact lower bound is 0.
-    return Interval(p, max(0.0, centre - half), min(1.0, centre + half), level, "wilson")
+    ci = scipy_stats.binomtest(successes, trials).proportion_ci(confidence_level=level, method="wilson")
+    return Interval(successes / trials, float(ci.low), float(ci.high), level, "wilson")
 
 
 def t_interval(

@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine import _core, data, logs, metrics
+from goalmine import _core, _significance, data, logs, metrics
 from goalmine.analysis import open_play, univariate
 from goalmine.errors import ParamError
 
@@ -59,13 +59,9 @@ RESTARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
 
 
 def wilson_interval(goals: int, n: int, level: float = 0.95) -> tuple[float, float]:
-    """The Wilson score interval of a goal rate; (nan, nan) for no shots."""
-    if n == 0:
-        return (math.nan, math.nan)
-    from scipy.stats import binomtest
-
-    ci = binomtest(goals, n).proportion_ci(confidence_level=level, method="wilson")
-    return (float(ci.low), float(ci.high))
+    """The Wilson score interval of a goal rate (the experiments' one); (nan, nan) for no shots."""
+    ci = _significance.wilson_interval(goals, n, level)
+    return (math.nan, math.nan) if ci is None else (ci.low, ci.high)
 
 
 def _bin_labels(edges: Sequence[float]) -> list[str]:
