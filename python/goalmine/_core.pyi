@@ -6,7 +6,7 @@ from typing import Any, Literal, TypedDict
 __all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
-           "play_experiment"]
+           "play_experiment", "pitch_geometry", "shot_views", "score_features"]
 
 __version__: str
 
@@ -189,3 +189,29 @@ def play_experiment(
     progress: Callable[[int, int], object] | None = None,
     cycles: int | None = None,
 ) -> list[_ExperimentRowDict]: ...
+def pitch_geometry() -> list[tuple[str, float]]: ...
+class _TargetViewDict(TypedDict):
+    x: float
+    y: float
+    vx: float
+    vy: float
+    p_inside_posts: float
+    score: float
+    kept: bool
+    features: list[float]
+class _ShotViewDict(TypedDict):
+    targets: list[_TargetViewDict]
+    in_range: bool
+    chosen: int | None
+    p_min: float
+    score_min: float
+    max_distance: float
+    goalie: tuple[float, float, float] | None
+def shot_views(
+    path: str,
+    shots: list[tuple[int, int, str, int]],
+    model: str | None = None,
+    lenient: bool = False,
+    sigma: str = "kok",
+) -> list[_ShotViewDict | None]: ...
+def score_features(model: str, rows: list[list[float]]) -> list[float]: ...

@@ -315,9 +315,7 @@ fn goalie_reach_margin(s: &Scene) -> f64 {
     let t = &g.ptype;
     let accel = s.max_dash_power * t.dash_power_rate * t.effort_max;
     let v_top = t.player_speed_max.min(accel / (1.0 - t.player_decay));
-    // Catch area: a catch_l x catch_w rectangle the goalie can turn towards
-    // the ball; its far corner is the reach.
-    let reach = s.catch_l.hypot(s.catch_w / 2.0);
+    let reach = s.catch_reach();
     let body = Vec2::polar(1.0, g.body.to_radians());
     let cos_no_turn = std::f64::consts::FRAC_1_SQRT_2; // within 45 degrees of the body: no turn first
     let to_line = (s.goal_test_x - s.ball.x) / s.dir.x;
@@ -401,7 +399,7 @@ fn free_goal_fraction(s: &Scene) -> f64 {
         }
     };
     if let Some(g) = &s.goalie {
-        add(g.pos, s.catch_l.hypot(s.catch_w / 2.0));
+        add(g.pos, s.catch_reach());
     }
     for d in s.defenders() {
         add(d.pos, d.reach);

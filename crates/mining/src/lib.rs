@@ -29,4 +29,5 @@ pub use features::{
     PAPER_FEATURE_NAMES,
 };
 pub use record::{Outcome, ShotRecord, Touch, TouchKind};
+pub use scene::goalie_catch_reach;
 pub use table::{Provenance, ShotTable};

@@ -162,6 +162,13 @@ impl Scene {
         (Vec2::new(self.goal_x, -self.half_width), Vec2::new(self.goal_x, self.half_width))
     }
 
+    /// The goalie's catch reach (m): the catch area is a `catch_l` x
+    /// `catch_w` rectangle the goalie can turn towards the ball, and its far
+    /// corner is the reach.
+    pub fn catch_reach(&self) -> f64 {
+        self.catch_l.hypot(self.catch_w / 2.0)
+    }
+
     pub fn defenders(&self) -> &[Defender] {
         &self.defenders[..self.n_defenders]
     }
@@ -170,4 +177,12 @@ impl Scene {
     pub fn zone_defender(&self, k: usize) -> Option<&Defender> {
         (k < self.n_zone).then(|| &self.defenders[self.zone[k]])
     }
+}
+
+/// The opposing goalie's position (global coordinates, m) and catch reach
+/// (m, [`Scene::catch_reach`]: what `goalie_reach_margin` measures against),
+/// for a report or a replay; None without a goalie.
+pub fn goalie_catch_reach(ctx: &ShotContext<'_>) -> Option<(goalmine_core::Vec2, f64)> {
+    let goalie = ctx.frame.goalie(ctx.goal_side)?;
+    Some((goalie.pos, Scene::new(ctx).catch_reach()))
 }

@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 /// `goalmine.errors.ParamError(kind="invalid_policy", loc=(arg,))`.
-fn policy_error(py: Python<'_>, arg: &str, e: &PolicyError) -> PyErr {
+pub(crate) fn policy_error(py: Python<'_>, arg: &str, e: &PolicyError) -> PyErr {
     let build = || -> PyResult<PyErr> {
         let kwargs = PyDict::new(py);
         kwargs.set_item("kind", "invalid_policy")?;

@@ -15,6 +15,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod view;
 
 use goalmine_core::{Profile, ServerParams};
 use goalmine_engine::lab;
@@ -80,5 +81,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mining::paper_feature_names, m)?)?;
     m.add_function(wrap_pyfunction!(mining::feature_table, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::play_experiment, m)?)?;
+    m.add_function(wrap_pyfunction!(view::pitch_geometry, m)?)?;
+    m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
+    m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
     Ok(())
 }

@@ -54,7 +54,7 @@ struct FileResult {
 /// The profile a log's parameters describe: its `server_param` and
 /// `player_param` values, with the rules of the era they belong to; named
 /// after that era (`v19` or `v11`).
-fn log_profile(header: &goalmine_log::Header) -> Profile {
+pub(crate) fn log_profile(header: &goalmine_log::Header) -> Profile {
     if header.server_raw.is_empty() {
         return Profile::v19();
     }

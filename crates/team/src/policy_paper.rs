@@ -300,18 +300,97 @@ impl ShootPolicy for PaperPolicy {
         if !self.scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
             return None;
         }
-        let mut best: Option<(f64, usize)> = None;
-        for i in 0..self.scan.targets.len() {
-            // NaN (no shot that way) is dropped with the unlikely ones.
-            let p = self.scan.p_inside(i);
-            if p.is_nan() || p < o.p_min {
-                continue;
-            }
-            let score = self.model.score(&self.scan.features[i]);
-            if score > o.score_min && best.is_none_or(|b| score > b.0) {
-                best = Some((score, i));
-            }
-        }
-        best.map(|(_, i)| ShotPlan { target: self.scan.targets[i], speed: self.scan.velocities[i].norm() })
+        let model = &self.model;
+        let scan = &self.scan;
+        choose_target(scan, &o, |i| model.score(&scan.features[i]))
+            .map(|(i, _)| ShotPlan { target: scan.targets[i], speed: scan.velocities[i].norm() })
     }
+}
+
+/// The paper's rule over a filled scan: drop the targets with P(inside posts)
+/// NaN (no shot that way) or below `p_min`, score the others, and take the
+/// best if its score exceeds `score_min`. The target's index and score.
+fn choose_target(scan: &TargetScan, o: &PaperOptions, mut score: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
+    let mut best: Option<(usize, f64)> = None;
+    for i in 0..scan.targets.len() {
+        let p = scan.p_inside(i);
+        if p.is_nan() || p < o.p_min {
+            continue;
+        }
+        let s = score(i);
+        if s > o.score_min && best.is_none_or(|b| s > b.1) {
+            best = Some((i, s));
+        }
+    }
+    best
+}
+
+/// One target of [`paper_view`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TargetView {
+    /// The point on the goal line.
+    pub point: Vec2,
+    /// The planned kick towards it (the ball's velocity just after it, m/cycle).
+    pub velocity: Vec2,
+    /// Kok's P(inside posts) of that kick; NaN when it is no shot.
+    pub p_inside_posts: f64,
+    /// The model's score of that kick (NaN without a model or when it is no shot).
+    pub score: f64,
+    /// Whether the policy keeps the target (P(inside posts) >= `p_min`).
+    pub kept: bool,
+    /// The shot variables of the kick, in [`FEATURE_NAMES`] order.
+    pub features: Features,
+}
+
+/// What the paper's policy sees and decides for one shooter: every target
+/// (also beyond `max_distance`, where the policy itself does not look) and
+/// the one it shoots at.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperView {
+    pub targets: Vec<TargetView>,
+    /// Within `max_distance` of the goal centre: the policy evaluates at all.
+    pub in_range: bool,
+    /// The index of the target the policy shoots at; None: it does not shoot
+    /// (out of range, no model, or no kept target scores above `score_min`).
+    pub chosen: Option<usize>,
+}
+
+/// The paper's policy explained for a report or a replay: the same scan and
+/// the same rule as [`PaperPolicy::decide`], with every target's variables,
+/// P(inside posts) and score. Without a model the targets and their P are
+/// given and nothing is chosen. Empty (no targets) when the shooter's player
+/// type is unknown.
+pub fn paper_view(obs: &Observation<'_>, shooter: PlayerId, options: &PaperOptions, model: Option<&BoundModel>) -> Result<PaperView, PolicyError> {
+    options.validate()?;
+    if let Some(m) = model {
+        check_width(m)?;
+    }
+    let sigma = SigmaResolver::new(options.sigma).get(obs.profile);
+    let mut scan = TargetScan::new(options.points)?;
+    let goal = Vec2::new(shooter.side.sign() * pitch::HALF_LENGTH, 0.0);
+    let in_range = obs.frame.ball.pos.dist(goal) <= options.max_distance;
+    if !scan.scan(obs, shooter, sigma, options.points, f64::INFINITY) {
+        return Ok(PaperView { targets: Vec::new(), in_range, chosen: None });
+    }
+    let scores: Vec<f64> = (0..scan.targets.len())
+        .map(|i| match model {
+            Some(m) if !scan.p_inside(i).is_nan() => m.score(&scan.features[i]),
+            _ => f64::NAN,
+        })
+        .collect();
+    let chosen = if in_range && model.is_some() { choose_target(&scan, options, |i| scores[i]).map(|(i, _)| i) } else { None };
+    let targets = (0..scan.targets.len())
+        .map(|i| {
+            let p = scan.p_inside(i);
+            TargetView {
+                point: scan.targets[i],
+                velocity: scan.velocities[i],
+                p_inside_posts: p,
+                score: scores[i],
+                kept: !p.is_nan() && p >= options.p_min,
+                features: scan.features[i],
+            }
+        })
+        .collect();
+    Ok(PaperView { targets, in_range, chosen })
 }

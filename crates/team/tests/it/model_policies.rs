@@ -6,7 +6,7 @@ use goalmine_core::{PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{Observation, World};
 use goalmine_mining::{normal_cdf, shot_features, ShotContext, FEATURE_NAMES};
 use goalmine_team::{
-    goal_targets, policy_from_str, KokOptions, KokPolicy, PaperOptions, PaperPolicy, PolicySource, PolicySpec, ShootPolicy,
+    goal_targets, load_bound_model, paper_view, policy_from_str, KokOptions, KokPolicy, PaperOptions, PaperPolicy, PolicySource, PolicySpec, ShootPolicy,
     SigmaChoice,
 };
 use std::path::{Path, PathBuf};
@@ -392,4 +392,41 @@ fn the_shooters_type_is_found_by_id_as_mining_finds_it() {
     let pt = goalmine_core::player_type_of(&shuffled, 3).unwrap();
     assert_eq!(pt.id, 3);
     assert_eq!(pt, &ordered[3]);
+}
+
+#[test]
+fn paper_view_explains_the_decision_the_policy_takes() {
+    let model = logistic("angle_view", &["angle_ball_goalie_target"], &[0.1], -0.5);
+    let bound = load_bound_model(&model).unwrap();
+    let shooter = pid(L, 9);
+    let w = scene(shooter, Vec2::new(38.0, 0.0), Some(Vec2::new(51.5, -6.5)), &[]);
+    let opts = PaperOptions::default();
+    let mut paper = PaperPolicy::new(bound.clone(), opts).unwrap();
+    let plan = with_obs(&w, shooter, |o| paper.decide(o, shooter)).expect("shoots");
+    let rows = with_obs(&w, shooter, |o| paper.evaluate(o, shooter));
+    let view = with_obs(&w, shooter, |o| paper_view(o, shooter, &opts, Some(&bound))).unwrap();
+    assert!(view.in_range);
+    assert_eq!(view.targets.len(), 15);
+    let chosen = &view.targets[view.chosen.expect("the view chooses as the policy does")];
+    assert_eq!(chosen.point, plan.target);
+    assert!((chosen.velocity.norm() - plan.speed).abs() < 1e-12);
+    for (t, r) in view.targets.iter().zip(&rows) {
+        assert_eq!(t.point, r.0);
+        assert!(t.p_inside_posts == r.1 || (t.p_inside_posts.is_nan() && r.1.is_nan()));
+        assert_eq!(t.kept, r.1 >= opts.p_min);
+        // evaluate scores the kept targets only; the view scores every shot.
+        if t.kept {
+            assert_eq!(t.score, r.2);
+        }
+        let p = FEATURE_NAMES.iter().position(|n| *n == "p_inside_posts").unwrap();
+        assert!(t.features[p] == t.p_inside_posts || t.p_inside_posts.is_nan());
+    }
+    // Without a model: the same targets and P, no scores, no choice.
+    let bare = with_obs(&w, shooter, |o| paper_view(o, shooter, &opts, None)).unwrap();
+    assert_eq!(bare.targets.len(), 15);
+    assert!(bare.chosen.is_none() && bare.targets.iter().all(|t| t.score.is_nan()));
+    // Beyond max_distance the policy does not look, but the view still draws the targets.
+    let far = PaperOptions { max_distance: 10.0, ..opts };
+    let view = with_obs(&w, shooter, |o| paper_view(o, shooter, &far, Some(&bound))).unwrap();
+    assert!(!view.in_range && view.chosen.is_none() && view.targets.len() == 15);
 }
