@@ -541,6 +541,31 @@ def reproduce_cmd(
     err.print(f"report: {result.index}", highlight=False)
 
 
+@app.command("view")
+def view_cmd(
+    file: Annotated[Path, typer.Argument(help="Game log (.rcg or .rcg.gz, any version; real or engine).")],
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="HTML file to write (default: FILE's stem + .html).")] = None,
+    shots: Annotated[Path | None, typer.Option(help="Shot table (Parquet) to show; default: mine the log's shots now.")] = None,
+    model: Annotated[Path | None, typer.Option(help="Model file: score the targets and shots; the paper's policy decides.")] = None,
+    lenient: Annotated[bool, typer.Option(help="Skip malformed records and show what a truncated log holds.")] = False,
+    open_page: Annotated[bool, typer.Option("--open", help="Open the page in the default browser.")] = False,
+) -> None:
+    """One self-contained HTML replay of a match with its shots and the paper policy's view of each."""
+    from goalmine import view
+
+    name = file.name.removesuffix(".gz").removesuffix(".rcg")
+    target = output or file.with_name(f"{name}.html")
+    with _step(f"building the replay of {file.name}"):
+        replay = _run(lambda: view.write_replay(file, target, shots=shots, model=model, lenient=lenient))
+    for w in replay.warnings:
+        err.print(f"[yellow]warning[/]: {w}", highlight=False)
+    size = target.stat().st_size
+    out.print(f"{target}: {replay.frames} frames, {replay.shots} shots, {size / 1e6:.2f} MB", highlight=False)
+    if open_page:
+        import webbrowser
+        webbrowser.open(target.resolve().as_uri())
+
+
 def main() -> None:
     """Entry point of the ``goalmine`` console script: an OS error (an output path that cannot
     be written, a full disk) is a one-line message and exit code 2, not a traceback."""
