@@ -6,7 +6,7 @@ from typing import Any, Literal, TypedDict
 __all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
-           "play_experiment", "pitch_geometry", "shot_views", "score_features"]
+           "play_experiment", "pitch_geometry", "player_state_bits", "shot_views", "score_features"]
 
 __version__: str
 
@@ -190,6 +190,7 @@ def play_experiment(
     cycles: int | None = None,
 ) -> list[_ExperimentRowDict]: ...
 def pitch_geometry() -> list[tuple[str, float]]: ...
+def player_state_bits() -> list[tuple[str, int]]: ...
 class _TargetViewDict(TypedDict):
     x: float
     y: float

@@ -182,7 +182,7 @@ def build_replay(path: str | PathLike[str], *, shots: str | PathLike[str] | None
     model_info: dict[str, Any] | None = None
     if model is not None:
         from goalmine.models import load_model  # the models' modules are heavy: only when needed
-        doc = load_model(model)
+        doc = load_model(Path(model))
         model_path = str(model)
         model_info = {"name": doc.get("name"), "kind": doc.get("kind"), "path": Path(model).name}
     shot_table, shot_warnings = _shots_of(log_path, shots, lenient)
