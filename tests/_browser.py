@@ -31,8 +31,12 @@ class Browser:
         self._profile = tempfile.mkdtemp(prefix="goalmine-chromium-")
 
         def wire_pipes() -> None:  # in the child: the browser reads fd 3, writes fd 4
-            os.dup2(self._to_browser_r, 3)
-            os.dup2(self._from_browser_w, 4)
+            # copies above 4 first: a pipe end may itself be fd 3 or 4
+            reads, writes = os.dup(self._to_browser_r), os.dup(self._from_browser_w)
+            os.dup2(reads, 3)
+            os.dup2(writes, 4)
+            os.set_inheritable(3, True)
+            os.set_inheritable(4, True)
 
         self._proc = subprocess.Popen(
             [executable, "--headless", "--disable-gpu", "--no-sandbox", "--remote-debugging-pipe",

@@ -281,6 +281,21 @@
     if (shot.score !== null) d += ` The model scores the kick made ${fmt(shot.score, 3)}.`;
     $("decision").textContent = d;
     $("legend").textContent = "Targets: on the goal line P(inside posts) (red 0 – green 1; ringed: kept, ≥ p_min); inside the goal the model score (dark 0 – light 1). Dashed circle: goalie's catch reach. Pink: the kick's aim.";
+    const tbody = document.querySelector("#targets tbody");
+    tbody.innerHTML = "";
+    for (const m of targetMarks(shot)) {
+      const tr = document.createElement("tr");
+      if (m.chosen) tr.className = "chosen";
+      const cells = [[String(m.index + 1)], [fmt(m.y, 2)], [fmt(m.p, 2), m.p_colour], [fmt(m.score, 2), m.score_colour],
+                     [m.kept ? "yes" : "no"]];
+      for (const [text, colour] of cells) {
+        const td = document.createElement("td");
+        td.textContent = text;
+        if (colour) { td.className = "swatch"; td.style.background = colour; }
+        tr.appendChild(td);
+      }
+      tbody.appendChild(tr);
+    }
     const body = document.querySelector("#variables tbody");
     body.innerHTML = "";
     DATA.features.forEach((f, i) => {
@@ -395,6 +410,21 @@
     for (let k = 0; k < 22; k++) {
       const p = player(S.frame, k);
       if (enabled(p) && Math.hypot(p.x - mx, p.y - my) <= PLAYER_R * 1.3) best = p;
+    }
+    const shot = S.shot === null ? null : SHOTS[S.shot];
+    if (!best && shot && shot.view && S.frame >= shot.frame && S.frame <= (shot.outcome_frame ?? shot.frame) + 10) {
+      const near = targetMarks(shot).find((m) => Math.hypot(m.x - mx, m.y - my) <= 0.5 || Math.hypot(m.score_x - mx, m.y - my) <= 0.5);
+      if (near) {
+        const f = shot.view.targets[near.index].features;
+        const show = ["kick_speed", "goalie_reach_margin", "free_goal_fraction", "target_post_margin", "ball_cycles_to_goal_line"];
+        tip.hidden = false;
+        tip.textContent = `target ${near.index + 1}: y ${fmt(near.y, 2)}\nP(inside posts) ${fmt(near.p)}  score ${fmt(near.score)}` +
+          `${near.kept ? "" : "  (dropped)"}${near.chosen ? "  (chosen)" : ""}\n` +
+          show.map((n) => `${n} ${fmt(f[FEATURE_INDEX[n]], 2)}`).join("\n");
+        tip.style.left = `${e.clientX - r.left + 14}px`;
+        tip.style.top = `${e.clientY - r.top + 14}px`;
+        return;
+      }
     }
     if (!best) { tip.hidden = true; return; }
     tip.hidden = false;
