@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
-from goalmine import data, play, reproduce
+from goalmine import data, logs, play, reproduce
 from goalmine.cli import app
 
 SHORT = "2000"
@@ -191,6 +191,12 @@ def test_reproduce_tiny_run_writes_the_report(tmp_path: Path) -> None:
     assert any(s.startswith("(a) tournament") for s in steps) and any(s.startswith("(c)") for s in steps)
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     assert summary["config"]["seed"] == 0 and summary["shots"] == res.shots
+    # the best and worst scored shots replayed: their matches played again are the same matches
+    assert [r["label"] for r in res.shot_replays] == ["best", "worst"]
+    assert res.shot_replays[0]["score"] > res.shot_replays[1]["score"]
+    for r in res.shot_replays:
+        assert "#shot=" in r["page"], "the replayed match has the shot at the same cycle"
+        assert (tmp_path / "r" / r["page"].split("#")[0]).is_file() and r["page"].replace("&", "&amp;") in page
 
 
 def test_reproduce_defaults_are_sized_for_the_paper() -> None:
@@ -239,3 +245,23 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
     assert "Experiment 1" in page and "Experiment 2" in page and "Verdict" in page
     assert experiment.PAPER_TABLE2.a.name in page, "the paper's Table 2 beside ours"
     assert (tmp_path / "r" / "experiment1" / "table.md").exists()
+    # the stand-in's rows are not the real matches: the replay played again does not match them, so none
+    assert res.experiments["experiment1"]["replay"] is None
+
+
+def test_experiment_replay_is_the_experiments_first_match(tmp_path: Path) -> None:
+    from goalmine.experiment_run import run_experiment
+
+    mlp = Path(__file__).resolve().parents[1] / "crates" / "model" / "tests" / "fixtures" / "mlp.model.json"
+    cfg = reproduce.tiny_config(seed=5)
+    a, b = f"paper:{mlp}", "naive"
+    rows = run_experiment(a, b, team=cfg.experiment_team, matches=2, profile=cfg.profile, workers=1, seed=cfg.seed)
+    link = reproduce._experiment_replay(a, b, cfg, rows, tmp_path / "experiment1")
+    assert link == "experiment1/replay.html"
+    html = (tmp_path / link).read_text()
+    assert '"model":{"name"' in html, "A's model scores the replay's shots"
+    (rcg,) = (tmp_path / "experiment1" / "replay").glob("*.rcg.gz")
+    final = logs.read(rcg).frames.iloc[-1]
+    left_is_a = rows.iloc[0]["a_side"] == "l"
+    assert (final["score_l"], final["score_r"]) == ((rows.iloc[0]["goals_a"], rows.iloc[0]["goals_b"]) if left_is_a
+                                                    else (rows.iloc[0]["goals_b"], rows.iloc[0]["goals_a"]))

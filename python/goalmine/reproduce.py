@@ -14,7 +14,10 @@ d. ``evaluation/``: every model on one independent test set (a quarter of the ma
 e. ``experiment1/``: the paper's policy with the MLP against Kok's LDA policy (the paper's
    Table 2), and ``experiment2/``: the paper's policy with the best learner (by log loss
    on a validation split of the training matches) against the paper's MLP (:mod:`goalmine.experiment_run`);
-f. ``index.html``: every table and figure next to the paper's own number, the detection
+f. ``replays/``: browser replays (:mod:`goalmine.view`) of the tournament shots the paper's MLP
+   scores best and worst, and ``experimentN/replay.html`` of each experiment's first match, each
+   match played again with its seed and a log (the same match);
+g. ``index.html``: every table and figure next to the paper's own number, the detection
    quality, the shot counts, the seeds and the command that re-makes each figure.
 
 >>> result = run(ReproduceConfig.quick(), "out/reproduce")   # doctest: +SKIP
@@ -108,6 +111,8 @@ class ReproduceResult:
     evaluation: list[dict[str, Any]]
     best_learner: str
     experiments: dict[str, dict[str, Any]] = field(default_factory=dict)
+    #: The best and worst scored shots' replays: ``label``, ``page`` (relative link), ``cycle``, ``score``...
+    shot_replays: list[dict[str, Any]] = field(default_factory=list)
     seconds: dict[str, float] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
 
@@ -117,7 +122,8 @@ class ReproduceResult:
             "index": str(self.index), "config": asdict(self.config), "matches": self.matches, "shots": self.shots,
             "shots_per_match": self.shots / self.matches if self.matches else None, "goal_rate": self.goal_rate,
             "detection": self.detection.to_dict(), "selected": self.selected, "evaluation": self.evaluation,
-            "best_learner": self.best_learner, "experiments": self.experiments, "seconds": self.seconds,
+            "best_learner": self.best_learner, "experiments": self.experiments, "shot_replays": self.shot_replays,
+            "seconds": self.seconds,
             "notes": self.notes, "paper": PAPER,
         }
 
@@ -190,8 +196,60 @@ def _experiment(name: str, a: str, b: str, a_name: str, b_name: str, cfg: Reprod
     seeds = {"base_seed": cfg.seed, "team": cfg.experiment_team, "profile": cfg.profile, "a": a, "b": b}
     results = experiment.write_results(rows, out, a_name, b_name, seeds)
     table = experiment.table2(rows, a_name, b_name)
+    replay = _experiment_replay(a, b, cfg, rows, out)
     return {"a": a, "b": b, "a_name": a_name, "b_name": b_name, "dir": out.name, "results": results,
-            "table2": asdict(table)}
+            "table2": asdict(table), "replay": replay}
+
+
+def _model_of(policy: str) -> str | None:
+    """``paper:/m.json?p_min=0.7`` -> ``/m.json``; None for a policy without a model."""
+    kind, _, rest = policy.partition(":")
+    return rest.split("?", 1)[0] if kind in ("paper", "kok") and rest else None
+
+
+def _experiment_replay(a: str, b: str, cfg: ReproduceConfig, rows: pd.DataFrame, out: Path) -> str | None:
+    """The experiment's first match played again with a log (same seed: the same match, checked
+    against its row) and its replay page, scored by A's model; the page's link, or None."""
+    from goalmine import _core, experiment, view
+
+    (pair, seed, side), = experiment.paired_seeds(2, cfg.seed)[:1]
+    logged = _core.play_experiment(a, b, [(pair, seed, side)], team=cfg.experiment_team, profile=cfg.profile,
+                                   workers=1, log_dir=str(out / "replay"))
+    first = rows.iloc[0]
+    if (logged[0]["goals_a"], logged[0]["goals_b"]) != (int(first["goals_a"]), int(first["goals_b"])):
+        return None
+    (rcg,) = (out / "replay").glob("*.rcg.gz")
+    view.write_replay(rcg, out / "replay.html", model=_model_of(a))
+    return f"{out.name}/replay.html"
+
+
+def _shot_replays(live: play.LiveTournament, model: Path, cfg: ReproduceConfig, out: Path) -> list[dict[str, Any]]:
+    """Replays of the tournament's shots the model scores best and worst: each match played again
+    with its seed and a log (the same match), the page opened at the shot."""
+    from goalmine import _core, view
+
+    shots = live.shots
+    if not len(shots):
+        return []
+    scores = np.asarray(_core.score_features(str(model), shots[data.feature_names()].to_numpy(float).tolist()))
+    if not np.isfinite(scores).any():
+        return []
+    links = []
+    for label, i in (("best", int(np.nanargmax(scores))), ("worst", int(np.nanargmin(scores)))):
+        row = shots.iloc[i]
+        m = live.matches[int(str(row["source"]).split(":", 1)[1])]
+        result = play.play_match(m.left, m.right, seed=m.result.seed, profile=cfg.profile, log_dir=out / label,
+                                 gzip=True, cycles=cfg.cycles)
+        if result.rcg is None or result.score != m.result.score:
+            continue
+        replay = view.write_replay(result.rcg, out / f"{label}.html", model=model)
+        k = next((j for j, s in enumerate(replay.data["shots"]) if s["cycle"] == int(row["cycle"])
+                  and s["side"] == row["side"] and s["unum"] == int(row["shooter_unum"])), None)
+        anchor = f"#shot={k + 1}&zoom=1" if k is not None else f"#cycle={int(row['cycle'])}&zoom=1"
+        links.append({"label": label, "page": f"{out.name}/{label}.html{anchor}", "score": float(scores[i]),
+                      "outcome": str(row["outcome"]), "cycle": int(row["cycle"]), "match": f"{m.left} vs {m.right}",
+                      "seed": m.result.seed})
+    return links
 
 
 # -- the report ---------------------------------------------------------------------------------
@@ -286,6 +344,16 @@ def _table2_html(exp: dict[str, Any], paper: Any) -> str:
     return report.html_table(cols, rows)
 
 
+def _shot_replays_html(links: list[dict[str, Any]]) -> str:
+    if not links:
+        return ""
+    items = "".join(f"<li><a href='{report.esc(r['page'])}'>{r['label']} scored shot</a>: the paper MLP's score "
+                    f"{r['score']:.3f}, {report.esc(r['outcome'])}, cycle {r['cycle']} of {report.esc(r['match'])} "
+                    f"(seed {r['seed']})</li>" for r in links)
+    return (f"<p>Replays (<code>goalmine view</code>) of the shots the paper's MLP scores best and worst, with "
+            f"its view of each (the 15 targets by P(inside posts) and by score, the policy's decision):</p><ul>{items}</ul>")
+
+
 def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.DataFrame, out: Path) -> Path:
     from goalmine.experiment import PAPER_TABLE2
 
@@ -351,7 +419,8 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
         _table(["model", "AUC", "95% CI", "paper AUC", "KS2", "paper KS2", "Brier", "log loss", "ECE"], ev_rows),
         report.figure("evaluation/cdf.png", "Class CDFs of each score; KS2 is the largest gap (paper's Fig. 2)."),
         report.figure("evaluation/roc.png", "ROC curves on the test set (paper's Fig. 3)."),
-        report.figure("evaluation/reliability.png", "Reliability diagram.")))
+        report.figure("evaluation/reliability.png", "Reliability diagram."),
+        _shot_replays_html(res.shot_replays)))
     if res.experiments:
         for key, title, paper in (("experiment1", "(e) Experiment 1: the paper's policy (MLP) vs Kok's LDA policy "
                                                   "(the paper's Table 2)", PAPER_TABLE2),
@@ -371,7 +440,9 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
                 f"{cfg.seed}). Files: <a href='{exp['dir']}/table.md'>{exp['dir']}/table.md</a>, "
                 f"<a href='{exp['dir']}/results.json'>results.json</a>. Command: <code>goalmine experiment "
                 f"--a {esc(exp['a'])} --b {esc(exp['b'])} --team {esc(cfg.experiment_team)} --matches "
-                f"{cfg.experiment_matches} --seed {cfg.seed}</code>.</p>",
+                f"{cfg.experiment_matches} --seed {cfg.seed}</code>."
+                + (f" Replay of its first match: <a href='{exp['replay']}'>{exp['replay']}</a> "
+                   f"(<code>goalmine view</code>)." if exp.get("replay") else "") + "</p>",
                 _table2_html(exp, paper),
                 _table(["test", "statistic", "p-value", "reading"], test_rows),
                 f"<p><b>Verdict.</b> {esc(results.get('verdict', ''))}</p>"))
@@ -438,10 +509,17 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
     notes.append(f"best learner for experiment 2 by validation log loss on the training matches: "
                  f"{', '.join(f'{k} {v:.4f}' for k, v in selection['log_loss'].items())}")
 
+    t0 = time.perf_counter()
+    advance = prog("replays of the best and worst scored shots", None)
+    shot_replays = _shot_replays(live, model_paths["paper-mlp"].resolve(), config, out / "replays")
+    advance(1)
+    seconds["replays"] = time.perf_counter() - t0
+
     n, goals = len(live.shots), int(live.shots.goal.sum())
     res = ReproduceResult(out_dir=out, index=out / "index.html", config=config, shots=n, matches=len(live.matches),
                           goal_rate=goals / n if n else float("nan"), detection=quality, selected=an.selected,
-                          evaluation=evaluation, best_learner=best, seconds=seconds, notes=notes)
+                          evaluation=evaluation, best_learner=best, shot_replays=shot_replays, seconds=seconds,
+                          notes=notes)
     # A report of the steps so far: a failing experiment still leaves one.
     _index(res, live, an.table, out)
     if config.run_experiments:

@@ -9,7 +9,7 @@
 //! ([`MatchSeeds::derive`]), so the rows do not depend on the number of
 //! workers or on the order in which matches finish.
 
-use crate::config::{MatchConfig, MatchSeeds};
+use crate::config::{LogOptions, MatchConfig, MatchSeeds};
 use crate::error::MatchError;
 use crate::runner::{play_match, MatchObserver};
 use goalmine_core::{Frame, PlayMode, Profile, Side};
@@ -36,6 +36,8 @@ pub struct ExperimentConfig {
     pub schedule: Vec<ScheduledMatch>,
     /// Threads playing matches at once.
     pub workers: usize,
+    /// Writes every match's logs (rcg and rcl) there, e.g. to replay one.
+    pub log: Option<LogOptions>,
 }
 
 /// What one match gave, from A's and B's points of view.
@@ -144,6 +146,10 @@ fn play_scheduled(config: &ExperimentConfig, m: &ScheduledMatch) -> Result<Exper
         &format!("{}_{}", config.preset.name, left_src.name()),
         &format!("{}_{}", config.preset.name, right_src.name()),
     );
+    let mc = match &config.log {
+        Some(log) => mc.with_log(log.clone()),
+        None => mc,
+    };
     let skill = &config.preset.skill;
     let left = Team::with_policy(Side::Left, skill.clone(), left_src.build(), seeds.left);
     let right = Team::with_policy(Side::Right, skill.clone(), right_src.build(), seeds.right);

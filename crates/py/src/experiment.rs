@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 use goalmine_core::Side;
-use goalmine_play::{play_experiment as run_experiment, ExperimentConfig, ExperimentRow, MatchConfig, ScheduledMatch};
+use goalmine_play::{play_experiment as run_experiment, ExperimentConfig, ExperimentRow, LogOptions, MatchConfig, ScheduledMatch};
 use goalmine_team::{PolicyError, PolicySource};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -52,9 +52,10 @@ fn row_dict<'py>(py: Python<'py>, r: &ExperimentRow) -> PyResult<Bound<'py, PyDi
 /// once) with both teams of preset `team`, over `schedule` = [(pair, seed,
 /// a_side "l"|"r")], on `workers` threads; returns one dict per match in
 /// schedule order. `progress(done, total)` is called after each match; an
-/// exception it raises (or Ctrl-C) stops the matches not yet started.
+/// exception it raises (or Ctrl-C) stops the matches not yet started. `log_dir`: write each
+/// match's rcg and rcl there (gzipped).
 #[pyfunction]
-#[pyo3(signature = (a, b, schedule, team = "mid", profile = "v19", workers = 1, progress = None, cycles = None))]
+#[pyo3(signature = (a, b, schedule, team = "mid", profile = "v19", workers = 1, progress = None, cycles = None, log_dir = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn play_experiment<'py>(
     py: Python<'py>,
@@ -66,6 +67,7 @@ pub fn play_experiment<'py>(
     workers: usize,
     progress: Option<Py<PyAny>>,
     cycles: Option<u32>,
+    log_dir: Option<String>,
 ) -> PyResult<Bound<'py, PyList>> {
     let preset = goalmine_team::preset(team).ok_or_else(|| {
         PyErr::from(Error::UnknownName { arg: "team", what: "preset", found: team.to_string(), expected: goalmine_team::preset_names() })
@@ -81,7 +83,8 @@ pub fn play_experiment<'py>(
         .into_iter()
         .map(|(pair, seed, s)| Ok(ScheduledMatch { pair, seed, a_side: side(&s)? }))
         .collect::<Result<Vec<_>, Error>>()?;
-    let cfg = ExperimentConfig { profile: p, preset, a: a_src, b: b_src, schedule, workers };
+    let log = log_dir.map(|d| LogOptions::new(d).gzip(true));
+    let cfg = ExperimentConfig { profile: p, preset, a: a_src, b: b_src, schedule, workers, log };
     let rows = crate::detach::run_with_progress(py, progress.as_ref(), |report| {
         run_experiment(&cfg, report)
     })?;

@@ -82,6 +82,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mining::feature_table, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::play_experiment, m)?)?;
     m.add_function(wrap_pyfunction!(view::pitch_geometry, m)?)?;
+    m.add_function(wrap_pyfunction!(view::player_state_bits, m)?)?;
     m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
     m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
     Ok(())

@@ -36,6 +36,20 @@ pub fn pitch_geometry() -> Vec<(&'static str, f64)> {
     ]
 }
 
+/// The player state bits of a show record the page draws (goalmine-core's `state`).
+#[pyfunction]
+pub fn player_state_bits() -> Vec<(&'static str, u32)> {
+    use goalmine_core::state;
+    vec![
+        ("goalie", state::GOALIE),
+        ("kick", state::KICK),
+        ("tackle", state::TACKLE),
+        ("catch", state::CATCH),
+        ("yellow_card", state::YELLOW_CARD),
+        ("red_card", state::RED_CARD),
+    ]
+}
+
 /// One shot to explain: (cycle, stoppage, side "l"/"r", shooter unum).
 type ShotKey = (u32, u32, String, u8);
 

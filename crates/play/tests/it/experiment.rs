@@ -18,6 +18,7 @@ fn config(workers: usize, schedule: Vec<ScheduledMatch>) -> ExperimentConfig {
         b: PolicySource::parse("reach").unwrap(),
         schedule,
         workers,
+        log: None,
     }
 }
 
@@ -70,4 +71,17 @@ fn refuses_what_cannot_be_played_and_reports_progress() {
     cfg.profile = short_profile(200);
     let e = play_experiment(&cfg, &|done, _| done < 2).unwrap_err();
     assert_eq!(e.kind(), "cancelled");
+}
+
+#[test]
+fn a_logged_experiment_match_is_the_same_match() {
+    let schedule = paired_schedule(2, 5).unwrap();
+    let dir = std::env::temp_dir().join(format!("goalmine-play-experiment-log-{}", std::process::id()));
+    let plain = play_experiment(&config(1, schedule[..1].to_vec()), &|_, _| true).unwrap();
+    let logged_cfg = ExperimentConfig { log: Some(goalmine_play::LogOptions::new(&dir)), ..config(1, schedule[..1].to_vec()) };
+    let logged = play_experiment(&logged_cfg, &|_, _| true).unwrap();
+    assert_eq!(plain, logged);
+    let rcgs: Vec<_> = std::fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.path().extension().is_some_and(|x| x == "rcg")).collect();
+    assert_eq!(rcgs.len(), 1, "one match, one game log");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
