@@ -212,3 +212,27 @@ def test_truncated_log_is_refused_unless_lenient(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["view", str(cut), "-o", str(out), "--lenient"])
     assert result.exit_code == 0, result.output
     assert out.exists() and "warning" in result.output
+
+
+@needs_real
+def test_shots_file_gives_the_rows_of_this_match_and_the_rust_scores(tmp_path: Path) -> None:
+    from goalmine import data
+    from goalmine.models import load_model, score_model
+
+    other = REAL / "20261213192515-HELIOS_A_4-vs-HELIOS_B_3.rcg.gz"
+    ex = data.extract([LOG, other])
+    shots_path, _ = data.write_shots(ex.shots, tmp_path / "shots.parquet", ex.blocked)
+    mined = build_replay(LOG)
+    given = build_replay(LOG, shots=shots_path, model=MODEL)
+    mine = ex.shots[ex.shots["match_id"] == LOG.name.removesuffix(".rcg.gz")]
+    assert [s["cycle"] for s in given.data["shots"]] == list(mine["cycle"]) == [s["cycle"] for s in mined.data["shots"]]
+    # the page's shot scores (Rust scorer) agree with goalmine.models' Python scorer
+    doc = load_model(MODEL)
+    want = score_model(doc, mine[doc["features"]])
+    got = [s["score"] for s in given.data["shots"]]
+    assert np.allclose(got, want, atol=1e-4)
+    # a shot table of other matches only: no shots, and a warning that says so
+    only_other = tmp_path / "other.parquet"
+    data.write_shots(ex.shots[ex.shots["match_id"] != LOG.name.removesuffix(".rcg.gz")], only_other)
+    none = build_replay(LOG, shots=only_other)
+    assert none.shots == 0 and any("holds no shot of match" in w for w in none.warnings)

@@ -124,7 +124,11 @@ def _shot_records(log_path: str, shots: pd.DataFrame, frames: pd.DataFrame, mode
                   lenient: bool) -> list[dict[str, Any]]:
     names = data_mod.feature_names()
     keys = [(int(r.cycle), int(r.stoppage), str(r.side), int(r.shooter_unum)) for r in shots.itertuples()]
-    views = _core.shot_views(log_path, keys, model=model, lenient=lenient)
+    # The policy aims at the opponents' goal: a shoot-out kick (both sides at one goal) gets no view.
+    open_goal = [not bool(r.penalty_shootout) for r in shots.itertuples()]
+    asked = _core.shot_views(log_path, [k for k, o in zip(keys, open_goal) if o], model=model, lenient=lenient)
+    answers = iter(asked)
+    views = [next(answers) if o else None for o in open_goal]
     scores: list[float] = []
     if model is not None and len(shots):
         rows = shots[names].to_numpy(dtype=np.float64).tolist()

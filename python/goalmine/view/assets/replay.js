@@ -270,7 +270,8 @@
     $("shot-title").textContent = `Shot ${S.shot + 1}: ${DATA.teams[shot.side === "l" ? 0 : 1]} ${shot.unum}, cycle ${shot.cycle}, ${shot.outcome}`;
     const v = shot.view;
     let d;
-    if (!v) d = "The kick's show is not in the log: no policy view.";
+    if (!v && shot.penalty_shootout) d = "A penalty shoot-out kick: the paper's policy aims at the opponents' goal, so no policy view.";
+    else if (!v) d = "The kick's show is not in the log: no policy view.";
     else if (!DATA.model) d = "No model (--model): targets coloured by P(inside posts) only; the policy cannot decide.";
     else if (!v.in_range) d = `Paper policy: no shot (the ball is beyond ${v.max_distance} m of the goal centre, where it does not look).`;
     else if (v.chosen === null) d = `Paper policy: no shot (no target with P(inside posts) ≥ ${v.p_min} scores above ${v.score_min}).`;
