@@ -236,3 +236,18 @@ def test_shots_file_gives_the_rows_of_this_match_and_the_rust_scores(tmp_path: P
     data.write_shots(ex.shots[ex.shots["match_id"] != LOG.name.removesuffix(".rcg.gz")], only_other)
     none = build_replay(LOG, shots=only_other)
     assert none.shots == 0 and any("holds no shot of match" in w for w in none.warnings)
+
+
+@needs_real
+def test_names_cannot_break_out_of_the_page_data() -> None:
+    import json
+
+    from goalmine.view import render_html
+
+    replay = build_replay(LOG)
+    replay.data["teams"][0] = "</script><!-- /*{{js}}*/"
+    page = render_html(replay)
+    assert page.count("</script>") == 2, "only the data and the script elements close"
+    start = page.index('type="application/json">') + len('type="application/json">')
+    data = json.loads(page[start:page.index("</script>", start)])
+    assert data["teams"][0] == "</script><!-- /*{{js}}*/"

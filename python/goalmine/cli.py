@@ -544,7 +544,7 @@ def reproduce_cmd(
 @app.command("view")
 def view_cmd(
     file: Annotated[Path, typer.Argument(help="Game log (.rcg or .rcg.gz, any version; real or engine).")],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="HTML file to write (default: FILE's stem + .html).")] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="HTML file to write (default: FILE's name + .html, here).")] = None,
     shots: Annotated[Path | None, typer.Option(help="Shot table (Parquet) to show; default: mine the log's shots now.")] = None,
     model: Annotated[Path | None, typer.Option(help="Model file: score the targets and shots; the paper's policy decides.")] = None,
     lenient: Annotated[bool, typer.Option(help="Skip malformed records and show what a truncated log holds.")] = False,
@@ -554,7 +554,7 @@ def view_cmd(
     from goalmine import view
 
     name = file.name.removesuffix(".gz").removesuffix(".rcg")
-    target = output or file.with_name(f"{name}.html")
+    target = output or Path(f"{name}.html")
     with _step(f"building the replay of {file.name}"):
         replay = _run(lambda: view.write_replay(file, target, shots=shots, model=model, lenient=lenient))
     for w in replay.warnings:

@@ -6,8 +6,10 @@ page's script and style into one HTML file."""
 from __future__ import annotations
 
 import base64
+import html
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from importlib import resources
 from os import PathLike
@@ -215,25 +217,28 @@ def build_replay(path: str | PathLike[str], *, shots: str | PathLike[str] | None
     return Replay(data=page, frames=len(frames), shots=len(records), warnings=warnings)
 
 
+_PLACEHOLDER = re.compile(r"\{\{title\}\}|/\*\{\{css\}\}\*/|\{\{data\}\}|/\*\{\{js\}\}\*/")
+
+
 def _asset(name: str) -> str:
     return resources.files("goalmine.view").joinpath("assets", name).read_text(encoding="utf-8")
 
 
 def render_html(replay: Replay) -> str:
     """One self-contained page: the data, the script and the style inlined."""
-    payload = json.dumps(replay.data, separators=(",", ":"), allow_nan=False).replace("</", "<\\/")
+    # No "<" inside the script element: a team name cannot close it or open a comment.
+    payload = json.dumps(replay.data, separators=(",", ":"), allow_nan=False).replace("<", "\\u003c")
     title = f"{replay.data['teams'][0]} vs {replay.data['teams'][1]} - goalmine replay"
-    return (_asset("replay.html")
-            .replace("{{title}}", title.replace("&", "&amp;").replace("<", "&lt;"))
-            .replace("/*{{css}}*/", _asset("replay.css"))
-            .replace("{{data}}", payload)
-            .replace("/*{{js}}*/", _asset("replay.js")))
+    parts = {"{{title}}": html.escape(title), "/*{{css}}*/": _asset("replay.css"), "{{data}}": payload,
+             "/*{{js}}*/": _asset("replay.js")}
+    # One pass, so that nothing inserted is taken for a placeholder.
+    return _PLACEHOLDER.sub(lambda m: parts[m.group(0)], _asset("replay.html"))
 
 
 def write_replay(path: str | PathLike[str], out: str | PathLike[str], *, shots: str | PathLike[str] | None = None,
                  model: str | PathLike[str] | None = None, lenient: bool = False) -> Replay:
     """Builds the replay of ``path`` and writes it to ``out`` (nothing is written on an error)."""
     replay = build_replay(path, shots=shots, model=model, lenient=lenient)
-    html = render_html(replay)
-    Path(out).write_text(html, encoding="utf-8")
+    page = render_html(replay)
+    Path(out).write_text(page, encoding="utf-8")
     return replay

@@ -35,7 +35,7 @@
   const SHOTS = DATA.shots;
   const FEATURE_INDEX = {};
   DATA.features.forEach((f, i) => { FEATURE_INDEX[f.name] = i; });
-  const STEP_MS = DATA.params.simulator_step || 100;
+  const STEP_MS = DATA.params.simulator_step;
 
   // ---- state ---------------------------------------------------------------
   const S = { frame: 0, playing: false, speed: 1, shot: null, zoom: false, acc: 0, last: null };
