@@ -151,18 +151,34 @@ def test_keyboard_and_slider_move_the_replay(page: Path, browser: Browser) -> No
 
 @needs_real
 @needs_browser
-def test_screenshot_shows_the_pitch(page: Path, browser: Browser) -> None:
+def test_screenshot_shows_the_pitch_and_the_targets_colours(page: Path, browser: Browser) -> None:
     from PIL import Image
 
-    browser.open(f"{page.as_uri()}#shot=1")
-    png = browser.screenshot()
-    img = np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).reshape(-1, 3)
+    browser.open(f"{page.as_uri()}#shot=1&zoom=1")
+    shot = np.asarray(Image.open(io.BytesIO(browser.screenshot())).convert("RGB"))
+    img = shot.reshape(-1, 3)
     assert img.std() > 10, "blank screenshot"
     colours, counts = np.unique(img, axis=0, return_counts=True)
-    top = colours[counts.argmax()]
-    want = browser.state()["pitch_colour"]
-    assert "#" + "".join(f"{c:02x}" for c in top) == want
+    st = browser.state()
+    hex_of = lambda c: "#" + "".join(f"{int(v):02x}" for v in c)  # noqa: E731
+    assert hex_of(colours[counts.argmax()]) == st["pitch_colour"]
     assert counts.max() / len(img) > 0.3
+    # each target's two discs are drawn in its colours where the page says they are (those not under a
+    # player or the ball, which are drawn on top)
+    def covered(x: float, y: float) -> bool:
+        things = [(p["x"], p["y"]) for p in st["players"] if p["enabled"]] + [(st["ball"]["x"], st["ball"]["y"])]
+        return any(np.hypot(x - px, y - py) < 2.0 for px, py in things)
+
+    checked = 0
+    for t in st["targets"]:
+        for x, colour in ((t["x"], t["p_colour"]), (t["score_x"], t["score_colour"])):
+            if covered(x, t["y"]):
+                continue
+            at = browser.evaluate(f"window.goalmineView.toScreen({x}, {t['y']})")
+            pixel = shot[int(round(at["y"])), int(round(at["x"]))]
+            assert np.abs(pixel.astype(int) - [int(colour[i:i + 2], 16) for i in (1, 3, 5)]).max() <= 2, (t, colour)
+            checked += 1
+    assert checked >= 20
 
 
 def test_engine_log_replays(tmp_path: Path) -> None:

@@ -456,7 +456,13 @@
       pitch_colour: PITCH_COLOUR, shots: SHOTS.length, model: DATA.model ? DATA.model.name : null,
     };
   }
-  window.goalmineView = { state, setFrame, selectShot, setSpeed, togglePlay, data: DATA };
+  // Page (CSS pixel) coordinates of a pitch point in the current view, and the drawn player radius (m).
+  function toScreen(x, y) {
+    const r = canvas.getBoundingClientRect();
+    return { x: r.left + sx(x) * r.width / canvas.width, y: r.top + sy(y) * r.height / canvas.height,
+             pixels_per_metre: K * r.width / canvas.width, player_radius: PLAYER_R };
+  }
+  window.goalmineView = { state, setFrame, selectShot, setSpeed, togglePlay, toScreen, data: DATA };
 
   // ---- start: #cycle=N&shot=K (shot numbers from 1, as in the list) ------------
   buildShotList();
