@@ -104,6 +104,13 @@ class Browser:
         self._send("Input.dispatchKeyEvent", {"type": "keyDown", "text": text, **base})
         self._send("Input.dispatchKeyEvent", {"type": "keyUp", **base})
 
+    def box(self, element_id: str) -> tuple[float, float, float, float]:
+        """The element's (left, top, width, height) in the viewport, scrolled into view first."""
+        left, top, width, height = self.evaluate(
+            f"(() => {{ const e = document.getElementById({element_id!r}); e.scrollIntoView({{block: 'center'}});"
+            " const r = e.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
+        return float(left), float(top), float(width), float(height)
+
     def click(self, x: float, y: float) -> None:
         for kind in ("mousePressed", "mouseReleased"):
             self._send("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1})

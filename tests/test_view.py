@@ -141,9 +141,14 @@ def test_keyboard_and_slider_move_the_replay(page: Path, browser: Browser) -> No
     assert browser.state()["playing"] is True
     browser.key(" ", "Space", 32)
     assert browser.state()["playing"] is False
+    # the play button by mouse, then space: one toggle each
+    rect = browser.box("play")
+    browser.click(rect[0] + rect[2] / 2, rect[1] + rect[3] / 2)
+    assert browser.state()["playing"] is True
+    browser.key(" ", "Space", 32)
+    assert browser.state()["playing"] is False
     # a click at three quarters of the slider's track jumps there
-    rect = browser.evaluate("(() => { const r = document.getElementById('slider').getBoundingClientRect();"
-                            " return [r.left, r.top, r.width, r.height]; })()")
+    rect = browser.box("slider")
     browser.click(rect[0] + 0.75 * rect[2], rect[1] + rect[3] / 2)
     st = browser.state()
     assert abs(st["frame"] / (st["frames"] - 1) - 0.75) < 0.02

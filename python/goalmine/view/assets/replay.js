@@ -380,6 +380,9 @@
   $("step-fwd").addEventListener("click", () => setFrame(S.frame + 1));
   $("prev-shot").addEventListener("click", () => stepShot(-1));
   $("next-shot").addEventListener("click", () => stepShot(1));
+  // A focused button would also take space (on key up) as a click: keys belong to the replay.
+  for (const b of document.querySelectorAll("#controls button")) b.addEventListener("click", () => b.blur());
+  document.addEventListener("keyup", (e) => { if (e.key === " ") e.preventDefault(); });
   document.addEventListener("keydown", (e) => {
     if (e.target instanceof HTMLSelectElement) return;
     const big = e.shiftKey ? 50 : 1;
