@@ -111,6 +111,9 @@ class Browser:
             " const r = e.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
         return float(left), float(top), float(width), float(height)
 
+    def hover(self, x: float, y: float) -> None:
+        self._send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x, "y": y})
+
     def click(self, x: float, y: float) -> None:
         for kind in ("mousePressed", "mouseReleased"):
             self._send("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1})

@@ -95,6 +95,13 @@ def test_selected_shot_shows_the_logs_own_frame_and_the_policy_targets(page: Pat
         assert p["stamina"] == round(row[f"{prefix}_stamina"]), prefix
         assert p["goalie"] == bool(int(row[f"{prefix}_state"]) & 0x8), prefix
     assert sum(p["goalie"] for p in st["players"]) == 2
+    # hovering over the shooter shows its stamina from the log
+    shooter = next(p for p in st["players"] if p["side"] == shot["side"] and p["unum"] == shot["unum"])
+    at = browser.evaluate(f"window.goalmineView.toScreen({shooter['x']}, {shooter['y']})")
+    browser.hover(at["x"], at["y"])
+    tip = browser.evaluate("document.getElementById('tip').textContent")
+    stamina = round(row[f"{shooter['side']}{shooter['unum']}_stamina"])
+    assert f"stamina {stamina}" in tip, tip
     # the 15 targets across the attacked goal mouth, inset by the ball's radius from the posts
     targets = st["targets"]
     assert len(targets) == 15

@@ -410,10 +410,11 @@
     const r = canvas.getBoundingClientRect();
     const mx = (e.clientX - r.left) * canvas.width / r.width / K + V.x0;
     const my = (e.clientY - r.top) * canvas.height / r.height / K + V.y0;
-    let best = null;
+    let best = null, bestDist = PLAYER_R * 1.3;
     for (let k = 0; k < 22; k++) {
       const p = player(S.frame, k);
-      if (enabled(p) && Math.hypot(p.x - mx, p.y - my) <= PLAYER_R * 1.3) best = p;
+      const d = Math.hypot(p.x - mx, p.y - my);
+      if (enabled(p) && d <= bestDist) { best = p; bestDist = d; }
     }
     const shot = S.shot === null ? null : SHOTS[S.shot];
     if (!best && shot && shot.view && S.frame >= shot.frame && S.frame <= (shot.outcome_frame ?? shot.frame) + 10) {
