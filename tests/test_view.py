@@ -279,3 +279,13 @@ def test_names_cannot_break_out_of_the_page_data() -> None:
     start = page.index('type="application/json">') + len('type="application/json">')
     data = json.loads(page[start:page.index("</script>", start)])
     assert data["teams"][0] == "</script><!-- /*{{js}}*/"
+
+
+@needs_real
+def test_a_bad_model_file_is_refused_and_writes_no_page(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.model.json"
+    bad.write_text("{not json")
+    out = tmp_path / "r.html"
+    result = CliRunner().invoke(app, ["view", str(LOG), "-o", str(out), "--model", str(bad)])
+    assert result.exit_code == 2 and "model_file_not_json" in result.output
+    assert not out.exists()
