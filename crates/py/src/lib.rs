@@ -15,6 +15,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod view;
 
 use goalmine_core::{Profile, ServerParams};
 use goalmine_engine::lab;
@@ -71,6 +72,7 @@ fn pitch_geometry() -> Vec<(&'static str, f64)> {
         ("width", WIDTH),
         ("half_length", HALF_LENGTH),
         ("half_width", HALF_WIDTH),
+        ("margin", MARGIN),
         ("goal_depth", GOAL_DEPTH),
         ("post_radius", POST_RADIUS),
         ("penalty_area_length", PENALTY_AREA_LENGTH),
@@ -136,5 +138,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mining::paper_feature_names, m)?)?;
     m.add_function(wrap_pyfunction!(mining::feature_table, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::play_experiment, m)?)?;
+    m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
+    m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
     Ok(())
 }
