@@ -34,8 +34,11 @@ mod situation;
 mod team;
 
 pub use policy::{NaivePolicy, PolicyError, ReachPolicy, ShootPolicy, ShotPlan};
-pub use policy_kok::{KokOptions, KokPolicy, KOK_DEFAULT_THRESHOLD};
-pub use policy_paper::{goal_targets, load_bound_model, refit_sigma, PaperOptions, PaperPolicy, SigmaChoice, MAX_POINTS, REFIT_SEED, REFIT_TRIALS};
+pub use policy_kok::{check_kok_model, kok_decision, KokOptions, KokPolicy, KOK_DEFAULT_THRESHOLD};
+pub use policy_paper::{
+    check_width, goal_targets, load_bound_model, paper_decision, refit_sigma, PaperOptions, PaperPolicy, ShotDecision, SigmaChoice, TargetScan, MAX_POINTS,
+    REFIT_SEED, REFIT_TRIALS,
+};
 pub use policy_source::{policy_from_str, PolicySource, POLICY_NAMES};
 pub use preset::{preset, preset_names, presets, PolicySpec, Preset, Skill};
 pub use team::{ShotIntent, Team, TeamStats};

@@ -17,7 +17,8 @@
 //! "goal", so the product does not count the chance of missing wide twice.
 
 use crate::policy::{PolicyError, ShootPolicy, ShotPlan};
-use crate::policy_paper::{check_probability, check_scan_options, check_width, load_bound_model, SigmaChoice, SigmaResolver, TargetScan};
+use crate::policy_paper::{check_probability, check_scan_options, check_width, load_bound_model, ShotDecision, SigmaChoice, SigmaResolver, TargetScan};
+use goalmine_mining::SigmaModel;
 use goalmine_core::{PlayerId, Vec2};
 use goalmine_engine::Observation;
 use goalmine_model::{BoundModel, Kind};
@@ -69,7 +70,7 @@ pub struct KokPolicy {
 }
 
 /// Refuses a model that is not Kok's LDA.
-pub(crate) fn check_kok_model(model: &BoundModel, origin: &str) -> Result<(), PolicyError> {
+pub fn check_kok_model(model: &BoundModel, origin: &str) -> Result<(), PolicyError> {
     let m = model.model();
     if m.kind() != Kind::Lda {
         return Err(PolicyError(format!(
@@ -123,21 +124,37 @@ impl ShootPolicy for KokPolicy {
 
     fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan> {
         let sigma = self.sigma.get(obs.profile);
-        let o = self.options;
-        if !self.scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
-            return None;
-        }
-        let mut best: Option<(f64, usize)> = None;
-        for i in 0..self.scan.targets.len() {
-            let p = self.scan.p_inside(i);
-            if p.is_nan() || p <= 0.0 {
-                continue; // NaN: no shot that way
-            }
-            let product = p * self.model.score(&self.scan.features[i]);
-            if product > o.threshold && best.is_none_or(|b| product > b.0) {
-                best = Some((product, i));
-            }
-        }
-        best.map(|(_, i)| ShotPlan { target: self.scan.targets[i], speed: self.scan.velocities[i].norm() })
+        kok_decision(&self.model, &self.options, sigma, &mut self.scan, obs, shooter)?.plan()
     }
+}
+
+/// Kok et al.'s decision for `shooter`: scan the goal mouth, take the target
+/// with the largest P(inside posts) x P(passes the goalie) (`model`, a Kok
+/// LDA: see [`check_kok_model`]); it shoots if that product exceeds
+/// `threshold`. None when no target is left (the ball beyond `max_distance`,
+/// the shooter's type unknown, no kick reaches the goal line).
+pub fn kok_decision(
+    model: &BoundModel,
+    o: &KokOptions,
+    sigma: SigmaModel,
+    scan: &mut TargetScan,
+    obs: &Observation<'_>,
+    shooter: PlayerId,
+) -> Option<ShotDecision> {
+    if !scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
+        return None;
+    }
+    let mut best: Option<(f64, f64, usize)> = None;
+    for i in 0..scan.targets.len() {
+        let p = scan.p_inside(i);
+        if p.is_nan() || p <= 0.0 {
+            continue; // NaN: no shot that way
+        }
+        let score = model.score(&scan.features[i]);
+        let product = p * score;
+        if !product.is_nan() && best.is_none_or(|b| product > b.0) {
+            best = Some((product, score, i));
+        }
+    }
+    best.map(|(product, score, i)| scan.decision(i, score, product, product > o.threshold))
 }

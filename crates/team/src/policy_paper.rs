@@ -167,17 +167,48 @@ impl SigmaResolver {
 }
 
 /// One scan of the goal mouth from the shooter's situation: the targets, the
-/// planned kicks and their shot variables. Buffers are allocated once.
+/// planned kicks and their shot variables. Buffers are allocated once, for
+/// up to the `points` given to [`TargetScan::new`]: a scan of no more points
+/// allocates nothing.
 #[derive(Debug, Clone)]
-pub(crate) struct TargetScan {
-    pub targets: Vec<Vec2>,
-    pub velocities: Vec<Vec2>,
-    pub features: Vec<Features>,
-    pub p_index: usize,
-    pub reach_index: usize,
+pub struct TargetScan {
+    pub(crate) targets: Vec<Vec2>,
+    pub(crate) velocities: Vec<Vec2>,
+    pub(crate) features: Vec<Features>,
+    pub(crate) p_index: usize,
+    pub(crate) reach_index: usize,
+}
+
+/// What the paper's or Kok's rule made of one scan: the best target and the
+/// numbers behind it, also when the rule does not shoot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShotDecision {
+    /// The rule shoots: `value` is above its threshold.
+    pub shoot: bool,
+    /// Position of the target among the scan's points (0 = most negative y).
+    pub index: usize,
+    /// The target point on the goal line (server coordinates).
+    pub target: Vec2,
+    /// The kick: the fastest one-kick ball velocity towards the target (m/cycle).
+    pub velocity: Vec2,
+    /// Kok's P(inside posts) of that kick (mining's `p_inside_posts`).
+    pub p_inside_posts: f64,
+    /// The model's score of that kick.
+    pub score: f64,
+    /// What the rule compares with its threshold: the score (paper) or
+    /// P(inside posts) x score (Kok).
+    pub value: f64,
+}
+
+impl ShotDecision {
+    /// The plan a player executes when the rule shoots.
+    pub fn plan(&self) -> Option<ShotPlan> {
+        self.shoot.then(|| ShotPlan { target: self.target, speed: self.velocity.norm() })
+    }
 }
 
 impl TargetScan {
+    /// Buffers for scans of up to `points` targets (more grow them).
     pub fn new(points: usize) -> Result<Self, PolicyError> {
         Ok(TargetScan {
             targets: Vec::with_capacity(points),
@@ -196,7 +227,7 @@ impl TargetScan {
     /// kick that will be made, before the team's decision noise and the
     /// server's kick noise. False when the ball is beyond `max_distance` of
     /// the goal centre, or the shooter's type is unknown.
-    pub fn scan(&mut self, obs: &Observation<'_>, shooter: PlayerId, sigma: SigmaModel, points: usize, max_distance: f64) -> bool {
+    pub(crate) fn scan(&mut self, obs: &Observation<'_>, shooter: PlayerId, sigma: SigmaModel, points: usize, max_distance: f64) -> bool {
         let frame = obs.frame;
         let sp = &obs.profile.server;
         let goal_x = shooter.side.sign() * pitch::HALF_LENGTH;
@@ -228,12 +259,29 @@ impl TargetScan {
     /// P(inside posts) of target `i`, or NaN when that kick is no shot: one
     /// kick cannot send the ball that way, or the noise-free ball stops
     /// before the goal line (mining's `ball_cycles_to_goal_line` is NaN).
-    pub fn p_inside(&self, i: usize) -> f64 {
+    pub(crate) fn p_inside(&self, i: usize) -> f64 {
         let f = &self.features[i];
         if f[self.reach_index].is_nan() {
             return f64::NAN;
         }
         f[self.p_index]
+    }
+
+    /// The shot variables of target `i` of the last scan.
+    pub fn features(&self, i: usize) -> &Features {
+        &self.features[i]
+    }
+
+    pub(crate) fn decision(&self, i: usize, score: f64, value: f64, shoot: bool) -> ShotDecision {
+        ShotDecision {
+            shoot,
+            index: i,
+            target: self.targets[i],
+            velocity: self.velocities[i],
+            p_inside_posts: self.p_inside(i),
+            score,
+            value,
+        }
     }
 }
 
@@ -282,7 +330,7 @@ impl PaperPolicy {
 }
 
 /// A bound model reads positions of the mining feature vector only.
-pub(crate) fn check_width(model: &BoundModel) -> Result<(), PolicyError> {
+pub fn check_width(model: &BoundModel) -> Result<(), PolicyError> {
     if model.width() > N_FEATURES {
         return Err(PolicyError(format!("model {} reads beyond the {N_FEATURES} shot variables", model.model().name())));
     }
@@ -296,22 +344,39 @@ impl ShootPolicy for PaperPolicy {
 
     fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan> {
         let sigma = self.sigma.get(obs.profile);
-        let o = self.options;
-        if !self.scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
-            return None;
-        }
-        let mut best: Option<(f64, usize)> = None;
-        for i in 0..self.scan.targets.len() {
-            // NaN (no shot that way) is dropped with the unlikely ones.
-            let p = self.scan.p_inside(i);
-            if p.is_nan() || p < o.p_min {
-                continue;
-            }
-            let score = self.model.score(&self.scan.features[i]);
-            if score > o.score_min && best.is_none_or(|b| score > b.0) {
-                best = Some((score, i));
-            }
-        }
-        best.map(|(_, i)| ShotPlan { target: self.scan.targets[i], speed: self.scan.velocities[i].norm() })
+        paper_decision(&self.model, &self.options, sigma, &mut self.scan, obs, shooter)?.plan()
     }
+}
+
+/// The paper's decision for `shooter`: scan the goal mouth, drop the targets
+/// whose P(inside posts) is below `p_min` (or that no kick reaches), score the
+/// others with `model`, take the best; it shoots if that score exceeds
+/// `score_min`. None when no target is left to score (the ball beyond
+/// `max_distance`, the shooter's type unknown, every target dropped).
+/// [`PaperPolicy`] is this with a sigma resolved from the match's profile; a
+/// client library calls it with its own scan buffers and sigma.
+pub fn paper_decision(
+    model: &BoundModel,
+    o: &PaperOptions,
+    sigma: SigmaModel,
+    scan: &mut TargetScan,
+    obs: &Observation<'_>,
+    shooter: PlayerId,
+) -> Option<ShotDecision> {
+    if !scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
+        return None;
+    }
+    let mut best: Option<(f64, usize)> = None;
+    for i in 0..scan.targets.len() {
+        // NaN (no shot that way) is dropped with the unlikely ones.
+        let p = scan.p_inside(i);
+        if p.is_nan() || p < o.p_min {
+            continue;
+        }
+        let score = model.score(&scan.features[i]);
+        if !score.is_nan() && best.is_none_or(|b| score > b.0) {
+            best = Some((score, i));
+        }
+    }
+    best.map(|(score, i)| scan.decision(i, score, score, score > o.score_min))
 }
