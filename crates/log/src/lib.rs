@@ -34,5 +34,5 @@ pub use info::{GoalInfo, LogInfo};
 pub use input::Source;
 pub use name::log_file_name;
 pub use record::{LogRecorder, RecordOptions, RecordedFiles};
-pub use rcg::{read_rcg, read_rcg_with, Format, Header, Message, Rcg, RcgReader, RcgWriter, ReadOptions, Record, TeamRecord, WriteVersion};
+pub use rcg::{read_param_line, read_rcg, read_rcg_with, Format, Header, Message, Rcg, RcgReader, RcgWriter, ReadOptions, Record, TeamRecord, WriteVersion};
 pub use rcl::{read_rcl, read_rcl_with, Rcl, RclEntry, RclEvent, RclReader, RclWriter, Sender, Command};

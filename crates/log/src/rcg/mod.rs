@@ -9,7 +9,7 @@ pub(crate) mod text;
 mod write;
 
 pub use detect::{detect_format, Format};
-pub use reader::{read_rcg, read_rcg_with, RcgReader, ReadOptions};
+pub use reader::{read_param_line, read_rcg, read_rcg_with, RcgReader, ReadOptions};
 pub use write::{RcgWriter, WriteVersion};
 
 use crate::error::Warning;

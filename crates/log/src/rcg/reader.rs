@@ -314,6 +314,25 @@ pub(crate) fn perr_to_error(e: PErr, loc: Location, s: &[u8]) -> LogError {
     }
 }
 
+/// Applies one parameter line, `(server_param ...)`, `(player_param ...)` or
+/// `(player_type ...)`, as a text log holds it and as rcssserver sends it to
+/// a client at connection, to `header` (a `player_type` line starts from the
+/// default type of `header.server` and is appended to `header.player_types`).
+/// Unknown parameter names are ignored, as when reading a log. The error
+/// gives the column (line 1) and what was expected.
+pub fn read_param_line(line: &str, header: &mut Header) -> Result<(), LogError> {
+    let s = line.trim_end().as_bytes();
+    let loc = Location::file(None);
+    match text::parse_header_line(s, header) {
+        Some(Ok(_)) => Ok(()),
+        Some(Err(e)) => {
+            let at = loc.at_line(1, e.pos as u64 + 1);
+            Err(perr_to_error(e, at, s))
+        }
+        None => Err(LogError::syntax(loc.at_line(1, 1), "a parameter line: (server_param, (player_param or (player_type", s)),
+    }
+}
+
 /// One text line to a record; Ok(None) for header lines handled in place.
 fn parse_line(s: &[u8], header: &mut Header) -> Result<Option<Record>, PErr> {
     if s.starts_with(b"(show ") {
@@ -340,5 +359,27 @@ fn parse_line(s: &[u8], header: &mut Header) -> Result<Option<Record>, PErr> {
         },
         Some(Err(e)) => Err(e),
         None => Err(PErr { pos: 0, expected: "a record: (show, (playmode, (team, (msg, (server_param, (player_param or (player_type", param: None }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_parameter_line_sets_what_it_names_and_errors_say_where() {
+        let mut h = Header::default();
+        read_param_line("(server_param (ball_decay 0.9)(goal_width 14.5)(clang_win_size 300))\n", &mut h).unwrap();
+        assert_eq!(h.server.ball_decay, 0.9);
+        assert_eq!(h.server.goal_width, 14.5);
+        read_param_line("(player_type (id 3)(player_decay 0.45))", &mut h).unwrap();
+        assert_eq!(h.player_types.len(), 1);
+        assert_eq!((h.player_types[0].id, h.player_types[0].player_decay), (3, 0.45));
+        let e = read_param_line("(server_param (ball_decay abc))", &mut h).unwrap_err();
+        assert!(e.to_string().contains("ball_decay") && e.to_string().contains(":1:"), "{e}");
+        let e = read_param_line("(show 1 ((b) 0 0 0 0))", &mut h).unwrap_err();
+        assert!(e.to_string().contains("server_param"), "{e}");
+        let e = read_param_line("(server_param (ball_decay 0.9)", &mut h).unwrap_err();
+        assert!(e.to_string().contains("1:"), "{e}");
     }
 }
