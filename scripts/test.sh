@@ -18,6 +18,9 @@ cargo test --workspace --exclude goalmine-py
 echo "==> acceptance, in release: matches look like soccer (100 mid matches), the strongest beats the weakest"
 cargo test --release -p goalmine-play --test it -- --ignored
 
+echo "==> libgoalmine from C and C++ (static and shared, under valgrind)"
+bash scripts/test_capi.sh
+
 echo "==> stubs and types"
 python -m mypy.stubtest goalmine._core
 python -m mypy
