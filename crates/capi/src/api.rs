@@ -374,10 +374,13 @@ fn decide(
                     if let Err(e) = o.validate() {
                         fail!(GM_ERR_INVALID, "{e}");
                     }
-                    if let Err(e) =
-                        check_kok_model(bound, &format!("model {}", bound.model().name()))
-                    {
-                        fail!(GM_ERR_MODEL_FEATURES, "{e}");
+                    // Only a wrong kind builds the (allocated) message.
+                    if bound.model().kind() != goalmine_model::Kind::Lda {
+                        if let Err(e) =
+                            check_kok_model(bound, &format!("model {}", bound.model().name()))
+                        {
+                            fail!(GM_ERR_MODEL_FEATURES, "{e}");
+                        }
                     }
                     kok_decision(
                         bound,

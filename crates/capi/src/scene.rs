@@ -8,8 +8,8 @@
 
 use crate::error::{fail, Failure};
 use crate::types::{
-    gm_player, gm_scene, gm_vec2, GM_MAX_PLAYERS, GM_MAX_PLAYER_TYPES, GM_SIDE_OPPONENT,
-    GM_SIDE_OWN,
+    gm_player, gm_player_type, gm_scene, gm_vec2, GM_MAX_PLAYERS, GM_MAX_PLAYER_TYPES,
+    GM_SIDE_OPPONENT, GM_SIDE_OWN,
 };
 use goalmine_core::{
     state, Frame, PlayMode, PlayerId, PlayerState, PlayerType, Profile, Side, Vec2,
@@ -21,6 +21,9 @@ pub(crate) struct World {
     pub types: [PlayerType; GM_MAX_PLAYER_TYPES],
     pub n_types: usize,
     pub kicker: PlayerId,
+    /// The caller's table that `types` was last checked and converted from
+    /// (a team sends the same table every cycle: it is checked once).
+    checked_types: Option<([gm_player_type; GM_MAX_PLAYER_TYPES], usize)>,
 }
 
 impl World {
@@ -30,6 +33,7 @@ impl World {
             types: std::array::from_fn(|_| PlayerType::default()),
             n_types: 0,
             kicker: PlayerId::new(Side::Left, 1),
+            checked_types: None,
         }
     }
 
@@ -188,8 +192,18 @@ impl World {
         if n == 0 {
             self.types[0] = PlayerType::default_of(&profile.server);
             self.n_types = 1;
+            self.checked_types = None;
             return Ok(());
         }
+        // NaN never compares equal, so a table with one is checked (and refused) every time.
+        if self
+            .checked_types
+            .as_ref()
+            .is_some_and(|(t, m)| *m == n && t[..n] == scene.player_types[..n])
+        {
+            return Ok(());
+        }
+        self.checked_types = None;
         for (k, t) in scene.player_types[..n].iter().enumerate() {
             if t.id < 0 || scene.player_types[..k].iter().any(|u| u.id == t.id) {
                 fail!(
@@ -212,6 +226,7 @@ impl World {
             self.types[k] = core;
         }
         self.n_types = n;
+        self.checked_types = Some((scene.player_types, n));
         Ok(())
     }
 }

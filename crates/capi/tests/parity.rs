@@ -12,7 +12,9 @@ use goalmine_core::{Frame, PlayerId, PlayerType, Vec2};
 use goalmine_engine::Observation;
 use goalmine_mining::{shot_features_for_kicks, ShotContext, N_FEATURES};
 use goalmine_team::kick::{max_speed_toward, KickState};
-use goalmine_team::{goal_targets, load_bound_model, KokOptions, KokPolicy, PaperOptions, PaperPolicy, ShootPolicy};
+use goalmine_team::{
+    goal_targets, load_bound_model, KokOptions, KokPolicy, PaperOptions, PaperPolicy, ShootPolicy,
+};
 use std::ffi::{CStr, CString};
 use std::fmt::Write as _;
 use support::{fixtures, model_fixture, scene_of, Case, WorldParams};
@@ -25,7 +27,9 @@ fn same(a: f64, b: f64) -> bool {
 
 fn last_error() -> String {
     // SAFETY: gm_last_error returns a valid NUL-terminated string.
-    unsafe { CStr::from_ptr(gm_last_error()) }.to_string_lossy().into_owned()
+    unsafe { CStr::from_ptr(gm_last_error()) }
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn params_of(w: &WorldParams) -> *mut gm_params {
@@ -39,7 +43,12 @@ fn params_of(w: &WorldParams) -> *mut gm_params {
         // SAFETY: valid string and status.
         unsafe { gm_params_default(name.as_ptr(), &mut err) }
     };
-    assert!(!p.is_null() && err == gm_status::GM_OK, "{}: {}", w.name, last_error());
+    assert!(
+        !p.is_null() && err == gm_status::GM_OK,
+        "{}: {}",
+        w.name,
+        last_error()
+    );
     p
 }
 
@@ -48,7 +57,11 @@ fn load(name: &str) -> *mut gm_model {
     let mut err = gm_status::GM_ERR_INTERNAL;
     // SAFETY: valid string and status.
     let m = unsafe { gm_model_load(path.as_ptr(), &mut err) };
-    assert!(!m.is_null() && err == gm_status::GM_OK, "{name}: {}", last_error());
+    assert!(
+        !m.is_null() && err == gm_status::GM_OK,
+        "{name}: {}",
+        last_error()
+    );
     m
 }
 
@@ -62,7 +75,12 @@ struct Reference {
 }
 
 fn reference(paper: &mut PaperPolicy, kok: &mut KokPolicy, c: &Case, w: &WorldParams) -> Reference {
-    let obs = Observation { frame: &c.frame, me: c.kicker, profile: &w.profile, player_types: &w.types };
+    let obs = Observation {
+        frame: &c.frame,
+        me: c.kicker,
+        profile: &w.profile,
+        player_types: &w.types,
+    };
     Reference {
         paper: paper.decide(&obs, c.kicker),
         paper_points: paper.evaluate(&obs, c.kicker),
@@ -72,12 +90,28 @@ fn reference(paper: &mut PaperPolicy, kok: &mut KokPolicy, c: &Case, w: &WorldPa
 }
 
 /// Mining's variables of the fastest one-kick shot at `target` (what gm_features computes with GM_KICK_SPEED_MAX).
-fn mining_features(frame: &Frame, kicker: PlayerId, w: &WorldParams, target: Vec2) -> [f64; N_FEATURES] {
+fn mining_features(
+    frame: &Frame,
+    kicker: PlayerId,
+    w: &WorldParams,
+    target: Vec2,
+) -> [f64; N_FEATURES] {
     let me = frame.player(kicker);
-    let pt = goalmine_core::player_type_of(&w.types, me.player_type).cloned().unwrap_or_else(|| PlayerType::default_of(&w.profile.server));
-    let state = KickState { me_pos: me.pos, me_vel: me.vel, me_body: me.body.to_radians(), ball_pos: frame.ball.pos, ball_vel: frame.ball.vel };
+    let pt = goalmine_core::player_type_of(&w.types, me.player_type)
+        .cloned()
+        .unwrap_or_else(|| PlayerType::default_of(&w.profile.server));
+    let state = KickState {
+        me_pos: me.pos,
+        me_vel: me.vel,
+        me_body: me.body.to_radians(),
+        ball_pos: frame.ball.pos,
+        ball_vel: frame.ball.vel,
+    };
     let dir = (target - frame.ball.pos).angle();
-    let v = [Vec2::polar(max_speed_toward(&w.profile.server, &pt, &state, dir), dir)];
+    let v = [Vec2::polar(
+        max_speed_toward(&w.profile.server, &pt, &state, dir),
+        dir,
+    )];
     let mut ctx = ShotContext::new(frame, kicker, frame.ball.pos, frame.ball.vel, &w.profile);
     ctx.player_types = &w.types;
     let mut out = [[f64::NAN; N_FEATURES]];
@@ -85,32 +119,80 @@ fn mining_features(frame: &Frame, kicker: PlayerId, w: &WorldParams, target: Vec
     out[0]
 }
 
-fn decide_c(kok: bool, model: *const gm_model, params: *const gm_params, scene: &gm_scene) -> gm_decision {
-    let mut out = gm_decision { shoot: -7, evaluated: -7, best_index: -7, target: gm_vec2::default(), kick_speed: 0.0, kick_direction: 0.0, p_inside_posts: 0.0, score: 0.0, value: 0.0 };
+fn decide_c(
+    kok: bool,
+    model: *const gm_model,
+    params: *const gm_params,
+    scene: &gm_scene,
+) -> gm_decision {
+    let mut out = gm_decision {
+        shoot: -7,
+        evaluated: -7,
+        best_index: -7,
+        target: gm_vec2::default(),
+        kick_speed: 0.0,
+        kick_direction: 0.0,
+        p_inside_posts: 0.0,
+        score: 0.0,
+        value: 0.0,
+    };
     // SAFETY: valid handles, scene and output.
     let status = unsafe {
-        if kok { gm_decide_kok(model, params, scene, std::ptr::null(), &mut out) } else { gm_decide(model, params, scene, std::ptr::null(), &mut out) }
+        if kok {
+            gm_decide_kok(model, params, scene, std::ptr::null(), &mut out)
+        } else {
+            gm_decide(model, params, scene, std::ptr::null(), &mut out)
+        }
     };
     assert_eq!(status, gm_status::GM_OK, "{}", last_error());
     out
 }
 
-fn check_decision(what: &str, d: &gm_decision, plan: Option<goalmine_team::ShotPlan>, best: Option<(usize, Vec2, f64, f64, f64)>) {
+fn check_decision(
+    what: &str,
+    d: &gm_decision,
+    plan: Option<goalmine_team::ShotPlan>,
+    best: Option<(usize, Vec2, f64, f64, f64)>,
+) {
     match plan {
         Some(p) => {
             assert_eq!(d.shoot, 1, "{what}: the policy shoots");
-            assert!(same(d.target.x, p.target.x) && same(d.target.y, p.target.y), "{what}: target {:?} vs {:?}", d.target, p.target);
-            assert!(same(d.kick_speed, p.speed), "{what}: speed {} vs {}", d.kick_speed, p.speed);
+            assert!(
+                same(d.target.x, p.target.x) && same(d.target.y, p.target.y),
+                "{what}: target {:?} vs {:?}",
+                d.target,
+                p.target
+            );
+            assert!(
+                same(d.kick_speed, p.speed),
+                "{what}: speed {} vs {}",
+                d.kick_speed,
+                p.speed
+            );
         }
         None => assert_eq!(d.shoot, 0, "{what}: the policy does not shoot"),
     }
     match best {
         Some((i, target, p, score, value)) => {
-            assert_eq!((d.evaluated, d.best_index), (1, i as i32), "{what}: best index");
-            assert!(same(d.target.x, target.x) && same(d.target.y, target.y), "{what}: best target");
-            assert!(same(d.p_inside_posts, p) && same(d.score, score) && same(d.value, value), "{what}: {d:?} vs p {p} score {score} value {value}");
+            assert_eq!(
+                (d.evaluated, d.best_index),
+                (1, i as i32),
+                "{what}: best index"
+            );
+            assert!(
+                same(d.target.x, target.x) && same(d.target.y, target.y),
+                "{what}: best target"
+            );
+            assert!(
+                same(d.p_inside_posts, p) && same(d.score, score) && same(d.value, value),
+                "{what}: {d:?} vs p {p} score {score} value {value}"
+            );
         }
-        None => assert_eq!((d.evaluated, d.best_index), (0, -1), "{what}: nothing evaluated"),
+        None => assert_eq!(
+            (d.evaluated, d.best_index),
+            (0, -1),
+            "{what}: nothing evaluated"
+        ),
     }
 }
 
@@ -140,9 +222,21 @@ fn fmt_f(out: &mut String, v: f64) {
 }
 
 /// The case as the C programs read it (tests/c/fixture.h).
-fn write_case(out: &mut String, c: &Case, s: &gm_scene, paper: &gm_decision, kok: &gm_decision, target: Vec2, features: &[f64]) {
+fn write_case(
+    out: &mut String,
+    c: &Case,
+    s: &gm_scene,
+    paper: &gm_decision,
+    kok: &gm_decision,
+    target: Vec2,
+    features: &[f64],
+) {
     let _ = writeln!(out, "case {} {}", c.world, c.name.replace(' ', "_"));
-    let _ = write!(out, "scene {} {} {} {}", s.attacks_positive_x, s.kicker_unum, s.cycle, s.play_mode);
+    let _ = write!(
+        out,
+        "scene {} {} {} {}",
+        s.attacks_positive_x, s.kicker_unum, s.cycle, s.play_mode
+    );
     for v in [s.ball_pos.x, s.ball_pos.y, s.ball_vel.x, s.ball_vel.y] {
         fmt_f(out, v);
     }
@@ -157,14 +251,37 @@ fn write_case(out: &mut String, c: &Case, s: &gm_scene, paper: &gm_decision, kok
     for t in &s.player_types[..s.n_player_types as usize] {
         let _ = write!(out, "t {}", t.id);
         let g = *t;
-        for v in [g.player_speed_max, g.stamina_inc_max, g.player_decay, g.inertia_moment, g.dash_power_rate, g.player_size, g.kickable_margin, g.kick_rand, g.extra_stamina, g.effort_max, g.effort_min, g.kick_power_rate, g.foul_detect_probability, g.catchable_area_l_stretch] {
+        for v in [
+            g.player_speed_max,
+            g.stamina_inc_max,
+            g.player_decay,
+            g.inertia_moment,
+            g.dash_power_rate,
+            g.player_size,
+            g.kickable_margin,
+            g.kick_rand,
+            g.extra_stamina,
+            g.effort_max,
+            g.effort_min,
+            g.kick_power_rate,
+            g.foul_detect_probability,
+            g.catchable_area_l_stretch,
+        ] {
             fmt_f(out, v);
         }
         out.push('\n');
     }
     for (tag, d) in [("paper", paper), ("kok", kok)] {
         let _ = write!(out, "{tag} {} {} {}", d.shoot, d.evaluated, d.best_index);
-        for v in [d.target.x, d.target.y, d.kick_speed, d.kick_direction, d.p_inside_posts, d.score, d.value] {
+        for v in [
+            d.target.x,
+            d.target.y,
+            d.kick_speed,
+            d.kick_direction,
+            d.p_inside_posts,
+            d.score,
+            d.value,
+        ] {
             fmt_f(out, v);
         }
         out.push('\n');
@@ -179,15 +296,33 @@ fn write_case(out: &mut String, c: &Case, s: &gm_scene, paper: &gm_decision, kok
 #[test]
 fn decisions_and_variables_through_the_c_functions_equal_the_rust_policies_and_mining() {
     let fx = fixtures(160);
-    assert!(fx.cases.len() >= 200, "several hundred fixture scenes: {}", fx.cases.len());
+    assert!(
+        fx.cases.len() >= 200,
+        "several hundred fixture scenes: {}",
+        fx.cases.len()
+    );
     let mlp = load("mlp.model.json");
     let lda = load("lda.model.json");
     let extra = [load("gbm.model.json"), load("logistic_platt.model.json")];
-    let mut paper = PaperPolicy::new(load_bound_model(&model_fixture("mlp.model.json")).unwrap(), PaperOptions::default()).unwrap();
-    let mut kok = KokPolicy::new(load_bound_model(&model_fixture("lda.model.json")).unwrap(), KokOptions::default()).unwrap();
+    let mut paper = PaperPolicy::new(
+        load_bound_model(&model_fixture("mlp.model.json")).unwrap(),
+        PaperOptions::default(),
+    )
+    .unwrap();
+    let mut kok = KokPolicy::new(
+        load_bound_model(&model_fixture("lda.model.json")).unwrap(),
+        KokOptions::default(),
+    )
+    .unwrap();
     let mut others: Vec<PaperPolicy> = ["gbm.model.json", "logistic_platt.model.json"]
         .iter()
-        .map(|n| PaperPolicy::new(load_bound_model(&model_fixture(n)).unwrap(), PaperOptions::default()).unwrap())
+        .map(|n| {
+            PaperPolicy::new(
+                load_bound_model(&model_fixture(n)).unwrap(),
+                PaperOptions::default(),
+            )
+            .unwrap()
+        })
         .collect();
     let params: Vec<*mut gm_params> = fx.worlds.iter().map(params_of).collect();
     let mut text = String::new();
@@ -201,38 +336,96 @@ fn decisions_and_variables_through_the_c_functions_equal_the_rust_policies_and_m
         let scene = scene_of(&c.frame, c.kicker, &w.types);
         let r = reference(&mut paper, &mut kok, c, w);
         let dp = decide_c(false, mlp, p, &scene);
-        check_decision(&format!("{}: paper", c.name), &dp, r.paper, paper_best(&r.paper_points));
+        check_decision(
+            &format!("{}: paper", c.name),
+            &dp,
+            r.paper,
+            paper_best(&r.paper_points),
+        );
         let dk = decide_c(true, lda, p, &scene);
-        check_decision(&format!("{}: kok", c.name), &dk, r.kok, kok_best(&r.kok_points));
+        check_decision(
+            &format!("{}: kok", c.name),
+            &dk,
+            r.kok,
+            kok_best(&r.kok_points),
+        );
         for (m, policy) in extra.iter().zip(others.iter_mut()) {
-            let obs = Observation { frame: &c.frame, me: c.kicker, profile: &w.profile, player_types: &w.types };
+            let obs = Observation {
+                frame: &c.frame,
+                me: c.kicker,
+                profile: &w.profile,
+                player_types: &w.types,
+            };
             let d = decide_c(false, *m, p, &scene);
-            check_decision(&format!("{}: paper {}", c.name, policy.name()), &d, policy.decide(&obs, c.kicker), paper_best(&policy.evaluate(&obs, c.kicker)));
+            check_decision(
+                &format!("{}: paper {}", c.name, policy.name()),
+                &d,
+                policy.decide(&obs, c.kicker),
+                paper_best(&policy.evaluate(&obs, c.kicker)),
+            );
         }
         // The variables at the decision's target, else at the goal centre.
         let mut centre = Vec::new();
-        goal_targets(&w.profile.server, c.kicker.side.sign() * goalmine_core::pitch::HALF_LENGTH, 1, &mut centre);
-        let target = if dp.evaluated == 1 { Vec2::new(dp.target.x, dp.target.y) } else { centre[0] };
+        goal_targets(
+            &w.profile.server,
+            c.kicker.side.sign() * goalmine_core::pitch::HALF_LENGTH,
+            1,
+            &mut centre,
+        );
+        let target = if dp.evaluated == 1 {
+            Vec2::new(dp.target.x, dp.target.y)
+        } else {
+            centre[0]
+        };
         let mut got = [0.0; N_FEATURES];
         // SAFETY: valid handles, scene and a buffer of N_FEATURES doubles.
-        let status = unsafe { gm_features(p, &scene, gm_vec2 { x: target.x, y: target.y }, GM_KICK_SPEED_MAX, GM_SIGMA_KOK, got.as_mut_ptr(), got.len()) };
+        let status = unsafe {
+            gm_features(
+                p,
+                &scene,
+                gm_vec2 {
+                    x: target.x,
+                    y: target.y,
+                },
+                GM_KICK_SPEED_MAX,
+                GM_SIGMA_KOK,
+                got.as_mut_ptr(),
+                got.len(),
+            )
+        };
         assert_eq!(status, gm_status::GM_OK, "{}", last_error());
         let want = mining_features(&c.frame, c.kicker, w, target);
         for (k, (a, b)) in got.iter().zip(want.iter()).enumerate() {
-            assert!(same(*a, *b), "{}: {} is {a} through C, {b} in mining", c.name, goalmine_mining::FEATURE_NAMES[k]);
+            assert!(
+                same(*a, *b),
+                "{}: {} is {a} through C, {b} in mining",
+                c.name,
+                goalmine_mining::FEATURE_NAMES[k]
+            );
         }
         shots += dp.shoot;
         sides[c.kicker.side.index()] += 1;
         no_goalie += usize::from(c.frame.goalie(c.kicker.side.opponent()).is_none());
         write_case(&mut text, c, &scene, &dp, &dk, target, &got);
     }
-    assert!(sides[0] >= 20 && sides[1] >= 20, "both attacking directions: {sides:?}");
+    assert!(
+        sides[0] >= 20 && sides[1] >= 20,
+        "both attacking directions: {sides:?}"
+    );
     assert!(no_goalie >= 20, "scenes without a goalie: {no_goalie}");
-    assert!(shots >= 5 && (shots as usize) < fx.cases.len(), "the fixtures hold shots and non-shots: {shots} of {}", fx.cases.len());
+    assert!(
+        shots >= 5 && (shots as usize) < fx.cases.len(),
+        "the fixtures hold shots and non-shots: {shots} of {}",
+        fx.cases.len()
+    );
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("capi-fixtures");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("cases.txt"), text).unwrap();
-    eprintln!("{} cases ({shots} paper shots), written to {}", fx.cases.len(), dir.join("cases.txt").display());
+    eprintln!(
+        "{} cases ({shots} paper shots), written to {}",
+        fx.cases.len(),
+        dir.join("cases.txt").display()
+    );
     // SAFETY: handles from the library, freed once.
     unsafe {
         for m in [mlp, lda].into_iter().chain(extra) {

@@ -37,7 +37,9 @@ pub struct Fixtures {
 }
 
 pub fn model_fixture(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../model/tests/fixtures").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../model/tests/fixtures")
+        .join(name)
 }
 
 /// The smallest real rcssserver-19 log, if the shared data is there: in
@@ -46,7 +48,8 @@ pub fn real_log() -> Option<PathBuf> {
     let shared = std::env::var_os("GOALMINE_SHARED")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
-    let p = shared.join("data/real-logs/rcssserver-19/20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4.rcg.gz");
+    let p = shared
+        .join("data/real-logs/rcssserver-19/20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4.rcg.gz");
     p.exists().then_some(p)
 }
 
@@ -63,7 +66,14 @@ fn nearest_to_ball(f: &Frame, reach: f64) -> Option<PlayerId> {
 
 /// Keeps every `stride`-th frame in play with a player near the ball in the
 /// attacking 45 m of the goal its side attacks.
-fn pick(frames: &[Frame], stride: usize, limit: usize, world: usize, tag: &str, out: &mut Vec<Case>) {
+fn pick(
+    frames: &[Frame],
+    stride: usize,
+    limit: usize,
+    world: usize,
+    tag: &str,
+    out: &mut Vec<Case>,
+) {
     let mut taken = 0;
     for (i, f) in frames.iter().enumerate().step_by(stride) {
         if taken >= limit {
@@ -72,12 +82,19 @@ fn pick(frames: &[Frame], stride: usize, limit: usize, world: usize, tag: &str, 
         if f.play_mode != PlayMode::PlayOn {
             continue;
         }
-        let Some(kicker) = nearest_to_ball(f, 2.0) else { continue };
+        let Some(kicker) = nearest_to_ball(f, 2.0) else {
+            continue;
+        };
         let goal = Vec2::new(kicker.side.sign() * pitch::HALF_LENGTH, 0.0);
         if f.ball.pos.dist(goal) > 45.0 {
             continue;
         }
-        out.push(Case { name: format!("{tag} frame {i} {}{}", kicker.side.letter(), kicker.unum), frame: f.clone(), kicker, world });
+        out.push(Case {
+            name: format!("{tag} frame {i} {}{}", kicker.side.letter(), kicker.unum),
+            frame: f.clone(),
+            kicker,
+            world,
+        });
         taken += 1;
     }
 }
@@ -85,10 +102,17 @@ fn pick(frames: &[Frame], stride: usize, limit: usize, world: usize, tag: &str, 
 /// A frame with the kicker's opposing goalie gone (not seen).
 fn without_goalie(c: &Case) -> Option<Case> {
     let mut f = c.frame.clone();
-    let g = f.team(c.kicker.side.opponent()).iter().position(|p| p.is_goalie() && p.is_enabled())?;
+    let g = f
+        .team(c.kicker.side.opponent())
+        .iter()
+        .position(|p| p.is_goalie() && p.is_enabled())?;
     let idx = c.kicker.side.opponent().index() * 11 + g;
     f.players[idx].state = 0;
-    Some(Case { name: format!("{} without goalie", c.name), frame: f, ..c.clone() })
+    Some(Case {
+        name: format!("{} without goalie", c.name),
+        frame: f,
+        ..c.clone()
+    })
 }
 
 /// Edge positions: the ball (and the kicker behind it) on the goal line, at
@@ -97,10 +121,19 @@ fn edges(c: &Case) -> Vec<Case> {
     let s = c.kicker.side.sign();
     let spots = [
         ("on the goal line", Vec2::new(s * pitch::HALF_LENGTH, 2.0)),
-        ("at a corner", Vec2::new(s * pitch::HALF_LENGTH, pitch::HALF_WIDTH)),
+        (
+            "at a corner",
+            Vec2::new(s * pitch::HALF_LENGTH, pitch::HALF_WIDTH),
+        ),
         ("at the centre spot", Vec2::new(0.0, 0.0)),
-        ("past the goal line", Vec2::new(s * (pitch::HALF_LENGTH + 1.0), -3.0)),
-        ("right before the goal", Vec2::new(s * (pitch::HALF_LENGTH - 1.0), 0.0)),
+        (
+            "past the goal line",
+            Vec2::new(s * (pitch::HALF_LENGTH + 1.0), -3.0),
+        ),
+        (
+            "right before the goal",
+            Vec2::new(s * (pitch::HALF_LENGTH - 1.0), 0.0),
+        ),
     ];
     spots
         .iter()
@@ -110,7 +143,11 @@ fn edges(c: &Case) -> Vec<Case> {
             f.ball.pos = *at;
             let k = &mut f.players[c.kicker.index()];
             k.pos = *at + (k.pos - from);
-            Case { name: format!("{} {what}", c.name), frame: f, ..c.clone() }
+            Case {
+                name: format!("{} {what}", c.name),
+                frame: f,
+                ..c.clone()
+            }
         })
         .collect()
 }
@@ -144,14 +181,26 @@ pub fn fixtures(per_source: usize) -> Fixtures {
     if let Some(path) = real_log() {
         let rcg = goalmine_log::read_rcg(&path).expect("the real log reads");
         let h = &rcg.header;
-        let profile = Profile { name: "log".into(), server: h.server.clone(), player: Profile::v19().player, rules: Profile::rules_for(&h.server) };
+        let profile = Profile {
+            name: "log".into(),
+            server: h.server.clone(),
+            player: Profile::v19().player,
+            rules: Profile::rules_for(&h.server),
+        };
         worlds.push(WorldParams {
             name: "real-log".into(),
             profile,
             types: h.player_types.clone(),
             source: format!("server_param {}", server_param_line(&h.server_raw)),
         });
-        pick(&rcg.frames, 7, per_source, worlds.len() - 1, "real log", &mut cases);
+        pick(
+            &rcg.frames,
+            7,
+            per_source,
+            worlds.len() - 1,
+            "real log",
+            &mut cases,
+        );
     } else {
         eprintln!("SKIPPED: the real rcssserver-19 log is not in shared/data; engine scenes only");
     }
@@ -161,10 +210,25 @@ pub fn fixtures(per_source: usize) -> Fixtures {
     let config = MatchConfig::new(profile.clone(), 11);
     let strong = goalmine_team::preset("strong").expect("preset strong");
     let weak = goalmine_team::preset("weak").expect("preset weak");
-    let mut watched = Frames { frames: Vec::new(), types: Vec::new() };
+    let mut watched = Frames {
+        frames: Vec::new(),
+        types: Vec::new(),
+    };
     play_preset_match(&config, &strong, &weak, &mut watched).expect("the engine match plays");
-    worlds.push(WorldParams { name: "engine-v11".into(), profile: Profile::v11(), types: watched.types.clone(), source: "profile v11".into() });
-    pick(&watched.frames, 1, per_source, worlds.len() - 1, "engine match", &mut cases);
+    worlds.push(WorldParams {
+        name: "engine-v11".into(),
+        profile: Profile::v11(),
+        types: watched.types.clone(),
+        source: "profile v11".into(),
+    });
+    pick(
+        &watched.frames,
+        1,
+        per_source,
+        worlds.len() - 1,
+        "engine match",
+        &mut cases,
+    );
     let base = cases.clone();
     for c in base.iter().step_by(4) {
         cases.extend(without_goalie(c));
@@ -181,8 +245,14 @@ pub fn fixtures(per_source: usize) -> Fixtures {
 /// listed as not seen.
 pub fn scene_of(frame: &Frame, kicker: PlayerId, types: &[PlayerType]) -> gm_scene {
     let mut s = gm_scene {
-        ball_pos: gm_vec2 { x: frame.ball.pos.x, y: frame.ball.pos.y },
-        ball_vel: gm_vec2 { x: frame.ball.vel.x, y: frame.ball.vel.y },
+        ball_pos: gm_vec2 {
+            x: frame.ball.pos.x,
+            y: frame.ball.pos.y,
+        },
+        ball_vel: gm_vec2 {
+            x: frame.ball.vel.x,
+            y: frame.ball.vel.y,
+        },
         kicker_unum: i32::from(kicker.unum),
         cycle: frame.time,
         play_mode: frame.play_mode as i32,
@@ -191,10 +261,20 @@ pub fn scene_of(frame: &Frame, kicker: PlayerId, types: &[PlayerType]) -> gm_sce
     };
     for p in frame.players.iter().filter(|p| p.state != 0) {
         s.players[s.n_players as usize] = gm_player {
-            side: if p.side == kicker.side { GM_SIDE_OWN } else { GM_SIDE_OPPONENT },
+            side: if p.side == kicker.side {
+                GM_SIDE_OWN
+            } else {
+                GM_SIDE_OPPONENT
+            },
             unum: i32::from(p.unum),
-            pos: gm_vec2 { x: p.pos.x, y: p.pos.y },
-            vel: gm_vec2 { x: p.vel.x, y: p.vel.y },
+            pos: gm_vec2 {
+                x: p.pos.x,
+                y: p.pos.y,
+            },
+            vel: gm_vec2 {
+                x: p.vel.x,
+                y: p.vel.y,
+            },
             body: p.body,
             neck: p.neck,
             type_id: i32::from(p.player_type),
