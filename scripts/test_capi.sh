@@ -27,6 +27,9 @@ gcc -std=c99 -pedantic "${cflags[@]}" "$crate/tests/c/test_goalmine.c" "${static
 gcc -std=c99 -pedantic "${cflags[@]}" "$crate/tests/c/test_goalmine.c" "${shared_libs[@]}" -o "$out/test_c_shared"
 g++ -std=c++17 "${cflags[@]}" "$crate/tests/c/test_goalmine.cpp" "${static_libs[@]}" -o "$out/test_cpp_static"
 g++ -std=c++17 "${cflags[@]}" "$crate/tests/c/test_goalmine.cpp" "${shared_libs[@]}" -o "$out/test_cpp_shared"
+# The C timing program (BENCHMARKS.md times it against the release library); here it must build and run.
+gcc -std=c99 "${cflags[@]}" "$crate/tests/c/bench_goalmine.c" "${static_libs[@]}" -o "$out/bench_goalmine"
+"$out/bench_goalmine" "$cases" "$PWD/crates/model/tests/fixtures" 1 >/dev/null
 
 run=()
 if command -v valgrind >/dev/null; then

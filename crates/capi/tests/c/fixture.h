@@ -37,7 +37,7 @@ typedef struct fx_file {
 } fx_file;
 
 /* Reads doubles from a line ("NaN", "inf" as Rust prints them). */
-static const char *fx_doubles(const char *p, double *out, int n) {
+static inline const char *fx_doubles(const char *p, double *out, int n) {
     int i;
     for (i = 0; i < n; i++) {
         char *end;
@@ -48,7 +48,7 @@ static const char *fx_doubles(const char *p, double *out, int n) {
     return p;
 }
 
-static int fx_decision_line(const char *line, const char *tag, fx_decision *d) {
+static inline int fx_decision_line(const char *line, const char *tag, fx_decision *d) {
     char head[16];
     int used = 0;
     double v[7];
@@ -59,19 +59,19 @@ static int fx_decision_line(const char *line, const char *tag, fx_decision *d) {
     return 1;
 }
 
-static int fx_open(fx_file *fx, const char *path) {
+static inline int fx_open(fx_file *fx, const char *path) {
     memset(fx, 0, sizeof *fx);
     fx->f = fopen(path, "r");
     return fx->f != NULL;
 }
 
-static void fx_close(fx_file *fx) {
+static inline void fx_close(fx_file *fx) {
     int i;
     for (i = 0; i < fx->n_worlds; i++) free(fx->world_source[i]);
     if (fx->f) fclose(fx->f);
 }
 
-static int fx_getline(fx_file *fx) {
+static inline int fx_getline(fx_file *fx) {
     size_t n;
     if (!fgets(fx->line, FX_LINE, fx->f)) return 0;
     n = strlen(fx->line);
@@ -80,7 +80,7 @@ static int fx_getline(fx_file *fx) {
 }
 
 /* The next case (world lines before it are stored); 0 at the end, -1 on a malformed file. */
-static int fx_next(fx_file *fx, fx_case *c) {
+static inline int fx_next(fx_file *fx, fx_case *c) {
     int i;
     memset(c, 0, sizeof *c);
     for (;;) {
@@ -149,11 +149,11 @@ static int fx_next(fx_file *fx, fx_case *c) {
 }
 
 /* Equal to 1e-12, NaN equal to NaN. */
-static int fx_same(double a, double b) {
+static inline int fx_same(double a, double b) {
     return (isnan(a) && isnan(b)) || fabs(a - b) <= 1e-12;
 }
 
-static int fx_same_decision(const gm_decision *d, const fx_decision *e) {
+static inline int fx_same_decision(const gm_decision *d, const fx_decision *e) {
     return d->shoot == e->shoot && d->evaluated == e->evaluated && d->best_index == e->best_index &&
            fx_same(d->target.x, e->target_x) && fx_same(d->target.y, e->target_y) &&
            fx_same(d->kick_speed, e->kick_speed) && fx_same(d->kick_direction, e->kick_direction) &&
@@ -161,7 +161,7 @@ static int fx_same_decision(const gm_decision *d, const fx_decision *e) {
 }
 
 /* Parameters for a world line. */
-static gm_params *fx_params(const char *source, gm_status *err) {
+static inline gm_params *fx_params(const char *source, gm_status *err) {
     if (strncmp(source, "profile ", 8) == 0) return gm_params_default(source + 8, err);
     if (strncmp(source, "server_param ", 13) == 0) return gm_params_from_server_param(source + 13, NULL, err);
     *err = GM_ERR_INVALID;
