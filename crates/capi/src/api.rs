@@ -6,7 +6,7 @@
 //! may decide at once with their own scenes, sharing models and parameters
 //! (read-only; the refitted sigma is measured once, under a lock).
 
-use crate::error::{arg, c_str, fail, guard, guard_ptr, Failure};
+use crate::error::{arg, c_str, fail, guard, guard_ptr, no_panic, Failure};
 use crate::scene::World;
 use crate::types::*;
 use goalmine_core::{Profile, Vec2};
@@ -160,7 +160,7 @@ pub unsafe extern "C" fn gm_params_set(
 pub unsafe extern "C" fn gm_params_free(params: *mut gm_params) {
     if !params.is_null() {
         // SAFETY: the caller's contract: it came from Box::into_raw.
-        drop(unsafe { Box::from_raw(params) });
+        no_panic((), || drop(unsafe { Box::from_raw(params) }));
     }
 }
 
@@ -224,7 +224,7 @@ pub unsafe extern "C" fn gm_model_kind(model: *const gm_model) -> *const c_char 
 pub unsafe extern "C" fn gm_model_free(model: *mut gm_model) {
     if !model.is_null() {
         // SAFETY: the caller's contract: it came from Box::into_raw.
-        drop(unsafe { Box::from_raw(model) });
+        no_panic((), || drop(unsafe { Box::from_raw(model) }));
     }
 }
 
@@ -565,14 +565,16 @@ fn feature_names() -> &'static (Vec<CString>, Vec<usize>) {
 /// strings then NULL (static, do not free).
 #[no_mangle]
 pub extern "C" fn gm_feature_names() -> *const *const c_char {
-    feature_names().1.as_ptr().cast()
+    no_panic(std::ptr::null(), || feature_names().1.as_ptr().cast())
 }
 
 /// The name of variable `i`, or NULL if `i >= gm_feature_count()` (static).
 #[no_mangle]
 pub extern "C" fn gm_feature_name(i: usize) -> *const c_char {
-    feature_names()
-        .0
-        .get(i)
-        .map_or(std::ptr::null(), |c| c.as_ptr())
+    no_panic(std::ptr::null(), || {
+        feature_names()
+            .0
+            .get(i)
+            .map_or(std::ptr::null(), |c| c.as_ptr())
+    })
 }

@@ -38,14 +38,23 @@ thread_local! {
 fn set_last_error(message: &str) {
     // An inner NUL would cut the message; show it instead.
     let text = CString::new(message.replace('\0', "\\0")).unwrap_or_default();
-    LAST_ERROR.with(|e| *e.borrow_mut() = text);
+    let _ = LAST_ERROR.try_with(|e| {
+        if let Ok(mut e) = e.try_borrow_mut() {
+            *e = text;
+        }
+    });
 }
 
 /// The message of the last call on this thread that failed ("" if none has).
 /// Valid until the next failing call on this thread; do not free it.
 #[no_mangle]
 pub extern "C" fn gm_last_error() -> *const c_char {
-    LAST_ERROR.with(|e| e.borrow().as_ptr())
+    // try_with: a thread that is exiting has no last error any more.
+    LAST_ERROR
+        .try_with(|e| e.try_borrow().map(|e| e.as_ptr()).ok())
+        .ok()
+        .flatten()
+        .unwrap_or(c"".as_ptr())
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
@@ -70,6 +79,21 @@ pub(crate) fn guard(what: &str, f: impl FnOnce() -> Result<(), Failure>) -> gm_s
                 panic_text(&*p)
             ));
             gm_status::GM_ERR_INTERNAL
+        }
+    }
+}
+
+/// For the functions that have no error to report (names, frees): a panic,
+/// which their code cannot raise short of a bug, gives `fallback` and a last error.
+pub(crate) fn no_panic<T>(fallback: T, f: impl FnOnce() -> T) -> T {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(v) => v,
+        Err(p) => {
+            set_last_error(&format!(
+                "internal error (please report): {}",
+                panic_text(&*p)
+            ));
+            fallback
         }
     }
 }
