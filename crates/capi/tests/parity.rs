@@ -436,3 +436,68 @@ fn decisions_and_variables_through_the_c_functions_equal_the_rust_policies_and_m
         }
     }
 }
+
+#[test]
+fn a_refitted_sigma_is_the_policys_refit() {
+    let fx = fixtures(160);
+    let w = fx.worlds.last().expect("the engine world");
+    let world = fx.worlds.len() - 1;
+    let p = params_of(w);
+    let mlp = load("mlp.model.json");
+    let options = PaperOptions {
+        sigma: goalmine_team::SigmaChoice::Refit,
+        p_min: 0.0,
+        ..PaperOptions::default()
+    };
+    let mut paper = PaperPolicy::new(
+        load_bound_model(&model_fixture("mlp.model.json")).unwrap(),
+        options,
+    )
+    .unwrap();
+    let c_options = gm_options {
+        sigma: GM_SIGMA_REFIT,
+        p_min: 0.0,
+        ..gm_options_default()
+    };
+    let mut evaluated = 0;
+    for c in fx.cases.iter().filter(|c| c.world == world) {
+        let scene = scene_of(&c.frame, c.kicker, &w.types);
+        let obs = Observation {
+            frame: &c.frame,
+            me: c.kicker,
+            profile: &w.profile,
+            player_types: &w.types,
+        };
+        let mut d = gm_decision {
+            shoot: 0,
+            evaluated: 0,
+            best_index: -1,
+            target: gm_vec2::default(),
+            kick_speed: 0.0,
+            kick_direction: 0.0,
+            p_inside_posts: 0.0,
+            score: 0.0,
+            value: 0.0,
+        };
+        // SAFETY: valid handles, scene, options and output.
+        assert_eq!(
+            unsafe { gm_decide(mlp, p, &scene, &c_options, &mut d) },
+            gm_status::GM_OK,
+            "{}",
+            last_error()
+        );
+        check_decision(
+            &format!("{}: refit", c.name),
+            &d,
+            paper.decide(&obs, c.kicker),
+            paper_best(&paper.evaluate(&obs, c.kicker)),
+        );
+        evaluated += d.evaluated;
+    }
+    assert!(evaluated >= 10, "{evaluated} decisions scored targets");
+    // SAFETY: handles from the library, freed once.
+    unsafe {
+        gm_model_free(mlp);
+        gm_params_free(p);
+    }
+}
