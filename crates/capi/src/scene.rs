@@ -11,9 +11,7 @@ use crate::types::{
     gm_player, gm_player_type, gm_scene, gm_vec2, GM_MAX_PLAYERS, GM_MAX_PLAYER_TYPES,
     GM_SIDE_OPPONENT, GM_SIDE_OWN,
 };
-use goalmine_core::{
-    state, Frame, PlayMode, PlayerId, PlayerState, PlayerType, Profile, Side, Vec2,
-};
+use goalmine_core::{state, Frame, PlayMode, PlayerId, PlayerType, Profile, Side, Vec2};
 
 /// The world of one scene, in buffers that live as long as the thread.
 pub(crate) struct World {
@@ -82,8 +80,11 @@ impl World {
         frame.play_mode = play_mode;
         frame.ball.pos = Vec2::new(scene.ball_pos.x, scene.ball_pos.y);
         frame.ball.vel = Vec2::new(scene.ball_vel.x, scene.ball_vel.y);
-        for (i, p) in frame.players.iter_mut().enumerate() {
-            *p = PlayerState::disconnected(PlayerId::from_index(i));
+        // Only state and type mark a slot: a disconnected player's other
+        // fields are never read, and a seen one's are all written below.
+        for p in frame.players.iter_mut() {
+            p.state = 0;
+            p.player_type = 0;
         }
         let mut listed = [0usize; 2];
         let mut goalies = [0usize; 2];
@@ -121,15 +122,12 @@ impl World {
                 continue;
             }
             let type_id = check_player(&self.types[..self.n_types], k, p)?;
-            *slot = PlayerState {
-                state: state::STAND | if p.goalie != 0 { state::GOALIE } else { 0 },
-                player_type: type_id,
-                pos: Vec2::new(p.pos.x, p.pos.y),
-                vel: Vec2::new(p.vel.x, p.vel.y),
-                body: p.body,
-                neck: p.neck,
-                ..PlayerState::disconnected(PlayerId::new(side, unum))
-            };
+            slot.state = state::STAND | if p.goalie != 0 { state::GOALIE } else { 0 };
+            slot.player_type = type_id;
+            slot.pos = Vec2::new(p.pos.x, p.pos.y);
+            slot.vel = Vec2::new(p.vel.x, p.vel.y);
+            slot.body = p.body;
+            slot.neck = p.neck;
             if p.goalie != 0 {
                 goalies[side.index()] += 1;
                 if goalies[side.index()] > 1 {
