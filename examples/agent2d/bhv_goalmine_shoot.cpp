@@ -6,6 +6,7 @@
 #include <rcsc/common/logger.h>
 #include <rcsc/common/player_type.h>
 #include <rcsc/common/server_param.h>
+#include <rcsc/player/abstract_player_object.h>
 #include <rcsc/player/player_agent.h>
 #include <rcsc/player/world_model.h>
 
@@ -35,14 +36,15 @@ void set_server_params(gm_params* params) {
     }
 }
 
-void fill_player(const rcsc::PlayerObject& p, int side, gm_player* out) {
+// SelfObject and PlayerObject are both AbstractPlayerObjects.
+void fill_player(const rcsc::AbstractPlayerObject& p, int side, gm_player* out) {
     out->side = side;
     out->unum = p.unum();
     out->pos = gm_vec2{p.pos().x, p.pos().y};
     out->vel = gm_vec2{p.vel().x, p.vel().y};
     out->body = p.body().degree();
     out->neck = 0.0;  // only the kicker's neck enters the variables
-    out->type_id = p.playerTypePtr() ? p.playerTypePtr()->id() : 0;
+    out->type_id = p.playerTypePtr() ? p.playerTypePtr()->id() : 0;  // unknown: the default type
     out->goalie = p.goalie() ? 1 : 0;
     out->seen = (p.unum() >= 1 && p.posCount() < 10) ? 1 : 0;
 }
