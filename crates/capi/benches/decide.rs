@@ -61,17 +61,7 @@ fn bench(c: &mut Criterion) {
         ..gm_options_default()
     };
     let paper = gm_options_default();
-    let mut out = gm_decision {
-        shoot: 0,
-        evaluated: 0,
-        best_index: -1,
-        target: gm_vec2::default(),
-        kick_speed: 0.0,
-        kick_direction: 0.0,
-        p_inside_posts: 0.0,
-        score: 0.0,
-        value: 0.0,
-    };
+    let mut out = gm_decision::default();
     // SAFETY (every call below): valid handles, scene, options and outputs.
     assert_eq!(
         unsafe { gm_decide(mlp, params, &scene, &worst, &mut out) },

@@ -285,6 +285,13 @@ pub struct gm_decision {
     pub value: f64,
 }
 
+impl Default for gm_decision {
+    /// What a decision that scored no target writes.
+    fn default() -> Self {
+        gm_decision::NONE
+    }
+}
+
 impl gm_decision {
     pub(crate) const NONE: gm_decision = gm_decision {
         shoot: 0,

@@ -55,17 +55,7 @@ fn decisions_and_variables_allocate_nothing_after_the_first_call() {
         }
     };
     assert!(!mlp.is_null() && !lda.is_null() && !params.is_null());
-    let mut out = gm_decision {
-        shoot: 0,
-        evaluated: 0,
-        best_index: -1,
-        target: gm_vec2::default(),
-        kick_speed: 0.0,
-        kick_direction: 0.0,
-        p_inside_posts: 0.0,
-        score: 0.0,
-        value: 0.0,
-    };
+    let mut out = gm_decision::default();
     let mut features = [0.0; GM_FEATURE_COUNT];
     let run = |out: &mut gm_decision, features: &mut [f64; GM_FEATURE_COUNT]| {
         for s in &scenes {

@@ -468,17 +468,7 @@ fn a_refitted_sigma_is_the_policys_refit() {
             profile: &w.profile,
             player_types: &w.types,
         };
-        let mut d = gm_decision {
-            shoot: 0,
-            evaluated: 0,
-            best_index: -1,
-            target: gm_vec2::default(),
-            kick_speed: 0.0,
-            kick_direction: 0.0,
-            p_inside_posts: 0.0,
-            score: 0.0,
-            value: 0.0,
-        };
+        let mut d = gm_decision::default();
         // SAFETY: valid handles, scene, options and output.
         assert_eq!(
             unsafe { gm_decide(mlp, p, &scene, &c_options, &mut d) },
