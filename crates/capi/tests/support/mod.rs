@@ -241,8 +241,9 @@ pub fn fixtures(per_source: usize) -> Fixtures {
 
 /// The scene a C caller fills for `kicker` from a world: every player as
 /// plain values, in the kicker's own terms (own side / opponent; the goal it
-/// attacks as a flag); disconnected players are left out, discarded ones are
-/// listed as not seen.
+/// attacks as a flag); discarded players are listed as not seen, and so are
+/// disconnected ones (a goalie taken out), with NaN values the library must
+/// not read.
 pub fn scene_of(frame: &Frame, kicker: PlayerId, types: &[PlayerType]) -> gm_scene {
     let mut s = gm_scene {
         ball_pos: gm_vec2 {
@@ -259,7 +260,31 @@ pub fn scene_of(frame: &Frame, kicker: PlayerId, types: &[PlayerType]) -> gm_sce
         attacks_positive_x: i32::from(kicker.side == Side::Left),
         ..gm_scene::default()
     };
-    for p in frame.players.iter().filter(|p| p.state != 0) {
+    for p in frame.players.iter() {
+        if p.state == 0 {
+            let nan = gm_vec2 {
+                x: f64::NAN,
+                y: f64::NAN,
+            };
+            let side = if p.side == kicker.side {
+                GM_SIDE_OWN
+            } else {
+                GM_SIDE_OPPONENT
+            };
+            s.players[s.n_players as usize] = gm_player {
+                side,
+                unum: i32::from(p.unum),
+                pos: nan,
+                vel: nan,
+                body: f64::NAN,
+                neck: f64::NAN,
+                type_id: -1,
+                goalie: 1,
+                seen: 0,
+            };
+            s.n_players += 1;
+            continue;
+        }
         s.players[s.n_players as usize] = gm_player {
             side: if p.side == kicker.side {
                 GM_SIDE_OWN
