@@ -92,7 +92,7 @@ void Bhv_GoalmineShoot::fill_scene(const rcsc::WorldModel& wm, gm_scene* s) {
 bool Bhv_GoalmineShoot::execute(rcsc::PlayerAgent* agent) {
     const rcsc::WorldModel& wm = agent->world();
     if (!S_model || !wm.self().isKickable()) return false;
-    static thread_local gm_scene scene;  // 20 KB: filled in place, no allocation
+    static thread_local gm_scene scene;  // 5.5 KB: filled in place, no allocation
     fill_scene(wm, &scene);
     gm_decision d;
     if (gm_decide(S_model, S_params, &scene, nullptr, &d) != GM_OK) {
