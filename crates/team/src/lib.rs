@@ -34,10 +34,10 @@ mod situation;
 mod team;
 
 pub use policy::{NaivePolicy, PolicyError, ReachPolicy, ShootPolicy, ShotPlan};
-pub use policy_kok::{KokOptions, KokPolicy, KOK_DEFAULT_THRESHOLD};
+pub use policy_kok::{check_kok_model, kok_decision, KokOptions, KokPolicy, KOK_DEFAULT_THRESHOLD};
 pub use policy_paper::{
-    goal_targets, load_bound_model, paper_view, refit_sigma, PaperOptions, PaperPolicy, PaperView, SigmaChoice, TargetView, MAX_POINTS, REFIT_SEED,
-    REFIT_TRIALS,
+    check_width, goal_targets, load_bound_model, paper_decision, paper_view, refit_sigma, PaperOptions, PaperPolicy, PaperView, ShotDecision, SigmaChoice,
+    TargetScan, TargetView, MAX_POINTS, REFIT_SEED, REFIT_TRIALS,
 };
 pub use policy_source::{policy_from_str, PolicySource, POLICY_NAMES};
 pub use preset::{preset, preset_names, presets, PolicySpec, Preset, Skill};
