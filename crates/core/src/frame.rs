@@ -34,6 +34,30 @@ pub mod state {
     pub const PERSISTENT: u32 = STAND | GOALIE | DISCARD | YELLOW_CARD | RED_CARD;
 }
 
+/// How many decimals rcssserver prints in a show record (and goalmine's rcg
+/// writer with it): positions and velocities to 1e-4 m, angles to 1e-3 deg;
+/// stamina, effort, recovery and capacity with 6 significant digits
+/// ([`crate::params::format_float`]).
+pub mod show_precision {
+    pub const POS_DECIMALS: usize = 4;
+    pub const VEL_DECIMALS: usize = 4;
+    pub const ANGLE_DECIMALS: usize = 3;
+    pub const STAMINA_SIGNIFICANT: i32 = 6;
+
+    /// One unit of the last printed place of `decimals` decimals.
+    pub fn unit(decimals: usize) -> f64 {
+        10f64.powi(-(decimals as i32))
+    }
+
+    /// One unit of the last printed digit of `v` with [`STAMINA_SIGNIFICANT`] digits.
+    pub fn significant_unit(v: f64) -> f64 {
+        if v == 0.0 || !v.is_finite() {
+            return 0.0;
+        }
+        10f64.powi(v.abs().log10().floor() as i32 - (STAMINA_SIGNIFICANT - 1))
+    }
+}
+
 /// The cumulative command counters of a show record, in log order.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counters {

@@ -19,7 +19,7 @@ mod rng;
 mod side;
 
 pub use command::{BodyCommand, ClientCommand};
-pub use frame::{state, BallState, Counters, Frame, PlayerState, ViewQuality};
+pub use frame::{show_precision, state, BallState, Counters, Frame, PlayerState, ViewQuality};
 pub use geom::{normalize_angle, normalize_deg, Vec2};
 pub use params::{player_type_of, NoiseModel, OffsideRule, ParamError, PlayerParams, PlayerType, Profile, Rules, ServerParams};
 pub use playmode::PlayMode;

@@ -20,6 +20,7 @@ pub mod lab;
 pub mod movement;
 pub mod player_types;
 pub mod referee;
+pub mod replay;
 pub mod scripted;
 pub mod stamina;
 mod step;

@@ -3,7 +3,7 @@
 
 use crate::detach;
 use crate::error::Error;
-use goalmine_core::{BodyCommand, Profile, Rules};
+use goalmine_core::{BodyCommand, Profile};
 use goalmine_engine::lab;
 use goalmine_log::{read_rcl_with, LogError, RcgReader, ReadOptions, Record};
 use goalmine_mining::{
@@ -55,12 +55,7 @@ struct FileResult {
 /// `player_param` values, with the rules of the era they belong to; named
 /// after that era (`v19` or `v11`).
 fn log_profile(header: &goalmine_log::Header) -> Profile {
-    if header.server_raw.is_empty() {
-        return Profile::v19();
-    }
-    let rules = Profile::rules_for(&header.server);
-    let name = if rules == Rules::v11() { "v11" } else { "v19" };
-    Profile { name: name.into(), server: header.server.clone(), player: header.player.clone(), rules }
+    header.profile()
 }
 
 /// `20261213191635-HELIOS_A_3-vs-HELIOS_B_3` for `.../20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz`.

@@ -13,7 +13,7 @@ pub use reader::{read_rcg, read_rcg_with, RcgReader, ReadOptions};
 pub use write::{RcgWriter, WriteVersion};
 
 use crate::error::Warning;
-use goalmine_core::{Frame, PlayMode, PlayerParams, PlayerType, ServerParams};
+use goalmine_core::{Frame, PlayMode, PlayerParams, PlayerType, Profile, Rules, ServerParams};
 
 /// The parameters a log starts with.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -32,6 +32,21 @@ pub struct Header {
     /// The server version of a JSON log's `{"version": "19.0.0"}` record
     /// (text and binary logs do not record it).
     pub server_version: Option<String>,
+}
+
+impl Header {
+    /// The profile these parameters describe: the `server_param` and
+    /// `player_param` values, with the rules of the era they belong to
+    /// ([`Profile::rules_for`]), named after that era (`v19` or `v11`);
+    /// `v19` when the log has no `server_param` line.
+    pub fn profile(&self) -> Profile {
+        if self.server_raw.is_empty() {
+            return Profile::v19();
+        }
+        let rules = Profile::rules_for(&self.server);
+        let name = if rules == Rules::v11() { "v11" } else { "v19" };
+        Profile { name: name.into(), server: self.server.clone(), player: self.player.clone(), rules }
+    }
 }
 
 /// A `team` record: names, score, and penalty counts once a shoot-out started.

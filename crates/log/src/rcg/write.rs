@@ -7,6 +7,7 @@ use super::{Header, TeamRecord};
 use crate::num::push_fixed;
 use goalmine_core::params::format_float;
 use goalmine_core::{Frame, PlayMode, PlayerState, ViewQuality};
+use goalmine_core::frame::show_precision::{ANGLE_DECIMALS, POS_DECIMALS, VEL_DECIMALS};
 use std::io::{self, Write};
 use std::path::Path;
 
@@ -180,13 +181,13 @@ fn write_pairs(out: &mut impl Write, head: &str, pairs: &[(String, String)]) -> 
 /// Appends one `show` line (with newline) for `f` in the given version.
 pub fn show_line(out: &mut Vec<u8>, f: &Frame, v: WriteVersion) {
     let _ = write!(out, "(show {} ((b) ", f.time);
-    push_fixed(out, f.ball.pos.x, 4);
+    push_fixed(out, f.ball.pos.x, POS_DECIMALS);
     out.push(b' ');
-    push_fixed(out, f.ball.pos.y, 4);
+    push_fixed(out, f.ball.pos.y, POS_DECIMALS);
     out.push(b' ');
-    push_fixed(out, f.ball.vel.x, 4);
+    push_fixed(out, f.ball.vel.x, VEL_DECIMALS);
     out.push(b' ');
-    push_fixed(out, f.ball.vel.y, 4);
+    push_fixed(out, f.ball.vel.y, VEL_DECIMALS);
     out.push(b')');
     for p in &f.players {
         out.push(b' ');
@@ -202,7 +203,14 @@ fn player(out: &mut Vec<u8>, p: &PlayerState, v: WriteVersion) {
     } else {
         let _ = write!(out, "0x{:x}", p.state);
     }
-    for (x, d) in [(p.pos.x, 4), (p.pos.y, 4), (p.vel.x, 4), (p.vel.y, 4), (p.body, 3), (p.neck, 3)] {
+    for (x, d) in [
+        (p.pos.x, POS_DECIMALS),
+        (p.pos.y, POS_DECIMALS),
+        (p.vel.x, VEL_DECIMALS),
+        (p.vel.y, VEL_DECIMALS),
+        (p.body, ANGLE_DECIMALS),
+        (p.neck, ANGLE_DECIMALS),
+    ] {
         out.push(b' ');
         push_fixed(out, x, d);
     }
