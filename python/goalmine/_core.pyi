@@ -3,7 +3,7 @@
 from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
-__all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info",
+__all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment"]
@@ -32,6 +32,15 @@ def kick_noise(
     distances: list[float],
     source: str = "kick",
 ) -> _KickNoiseDict: ...
+def replay_logs(
+    pairs: list[tuple[str, str]],
+    draws: int = 200,
+    seed: int = 1,
+    threads: int = 0,
+    all_modes: bool = False,
+    overrides: list[tuple[str, str]] = ...,
+    progress: Callable[[int, int], object] | None = None,
+) -> str: ...
 def read_rcg(path: str, lenient: bool = False) -> dict[str, Any]: ...
 def read_rcl(path: str, lenient: bool = False) -> dict[str, Any]: ...
 def log_info(path: str, lenient: bool = False) -> str: ...

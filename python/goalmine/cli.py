@@ -6,7 +6,7 @@ import json
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, TypeVar, cast
+from typing import Annotated, Any, TypeVar, cast
 
 import typer
 from rich.console import Console
@@ -95,6 +95,111 @@ def kick_noise_cmd(
                   highlight=False)
     if plot is not None:
         err.print(f"wrote {plot}", highlight=False)
+
+
+@physics.command("replay")
+def replay_cmd(
+    logs_in: Annotated[list[Path], typer.Argument(
+        metavar="RCG [RCL] ...", help="Game logs, each followed by its command log or with the .rcl[.gz] beside it; "
+                                      "directories of logs.")],
+    draws: Annotated[int, typer.Option(min=2, help="Engine draws per cycle.")] = 200,
+    seed: Annotated[int, typer.Option(min=0, help="Seed of the draws (same seed, same report).")] = 1,
+    threads: Annotated[int, typer.Option(min=0, help="Worker threads (0 = every core).")] = 0,
+    all_modes: Annotated[bool, typer.Option(help="Replay every play mode, not only play_on.")] = False,
+    set_param: Annotated[list[str] | None, typer.Option(
+        "--set", help="NAME=VALUE: change an engine parameter against the log's (repeatable).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON instead of tables.")] = False,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write report.json, table.md and PIT "
+                                                                        "histograms (PNG) to this directory.")] = None,
+) -> None:
+    """Every cycle of real matches replayed through the engine: where the recorded next frame falls in its draws."""
+    from goalmine import replay as replay_mod
+
+    pairs, skipped = replay_mod.pair_logs(logs_in)
+    for w in skipped:
+        err.print(f"[yellow]warning[/]: {w}", highlight=False)
+    if not pairs:
+        err.print("[bold red]error[/] (no_logs): no game log with its command log", highlight=False)
+        raise typer.Exit(code=2)
+    overrides: list[tuple[str, str]] = []
+    for kv in set_param or []:
+        name, sep, value = kv.partition("=")
+        if not sep:
+            raise typer.BadParameter(f"--set {kv}: expected NAME=VALUE")
+        overrides.append((name.strip(), value.strip()))
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=err, transient=not err.is_terminal,
+                  disable=not err.is_terminal) as progress:
+        task = progress.add_task(f"replaying {len(pairs)} match(es), {draws} draws per cycle", total=None)
+
+        def advance(done: int, total: int) -> None:
+            progress.update(task, completed=done, total=total)
+
+        report = _run(lambda: replay_mod.replay(pairs, draws, seed, threads, all_modes, overrides, advance))
+    for w in report.warnings:
+        err.print(f"[yellow]warning[/]: {w}", highlight=False)
+    table_md = _replay_markdown(report)
+    if output is not None:
+        output.mkdir(parents=True, exist_ok=True)
+        (output / "report.json").write_text(json.dumps(report.to_dict(), indent=1))
+        (output / "table.md").write_text(table_md)
+        with _step(f"plotting to {output}"):
+            replay_mod.plot_pit_histograms(report, output)
+        err.print(f"wrote {output}/report.json, table.md, pit_*.png", highlight=False)
+    if as_json:
+        typer.echo(json.dumps(report.to_dict()))
+        return
+    table = Table(title=f"one-step replay: {report.cycles} cycles of {len(pairs)} match(es), {draws} draws")
+    for col in ("group", "samples", "KS D", "p", "outside 99 %", "mean err", "mean |err|", "worst |err|", "mean |z|"):
+        table.add_column(col, justify="right")
+    for g in report.groups:
+        bad = g["samples"] >= 500 and (g["ks_d"] > replay_mod.CALIBRATED_KS_D
+                                       or g["outside_99"] > replay_mod.CALIBRATED_OUTSIDE_99)
+        name = f"[red]{g['name']}[/]" if bad else g["name"]
+        table.add_row(name, str(g["samples"]), f"{g['ks_d']:.4f}", f"{g['ks_p']:.3g}", f"{100 * g['outside_99']:.2f} %",
+                      f"{g['mean_error']:+.5f}", f"{g['mean_abs_error']:.5f}", f"{g['worst_abs_error']:.4f}",
+                      _fmt(g["mean_abs_z"], ".3f"))
+    out.print(table)
+    checks = Table(title="deterministic quantities (exact to the printed precision)")
+    for col in ("check", "samples", "exact", "worst diff", "worst case"):
+        checks.add_column(col, justify="right")
+    for c in report.checks:
+        case = c["worst"]
+        where = (f"{case['match']} t={case['time']} {case['object']}: {case['predicted']:.4f} vs {case['actual']:.4f}"
+                 if case else "")
+        checks.add_row(c["check"], str(c["samples"]), f"{100 * c['share_exact']:.3f} %", f"{c['worst_diff']:.4g}",
+                       where)
+    out.print(checks)
+    worst = Table(title="most surprising cycles")
+    for col in ("match", "cycle", "object", "group", "coord", "predicted", "std", "actual", "PIT"):
+        worst.add_column(col, justify="right")
+    for row in report.worst[:15]:
+        worst.add_row(row["match"], str(row["time"]), row["object"], row["group"], row["quantity"],
+                      f"{row['predicted']:.4f}", f"{row['std']:.4f}", f"{row['actual']:.4f}", _fmt(row["pit"], ".4f"))
+    out.print(worst)
+
+
+def _fmt(v: float | None, spec: str) -> str:
+    return "-" if v is None else format(v, spec)
+
+
+def _replay_markdown(report: Any) -> str:
+    lines = [f"# One-step replay: {report.cycles} cycles, {report.data['draws']} draws, seed {report.data['seed']}", "",
+             "| group | samples | KS D | p | outside 99 % | mean err | mean abs err | worst abs err | mean abs z |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for g in report.groups:
+        lines.append(f"| {g['name']} | {g['samples']} | {g['ks_d']:.4f} | {g['ks_p']:.3g} | "
+                     f"{100 * g['outside_99']:.2f} % | {g['mean_error']:+.5f} | {g['mean_abs_error']:.5f} | "
+                     f"{g['worst_abs_error']:.4f} | {_fmt(g['mean_abs_z'], '.3f')} |")
+    lines += ["", "| check | samples | exact | worst diff |", "|---|---|---|---|"]
+    for c in report.checks:
+        lines.append(f"| {c['check']} | {c['samples']} | {100 * c['share_exact']:.3f} % | {c['worst_diff']:.4g} |")
+    lines += ["", "| match | cycle | object | group | coord | predicted | std | actual | PIT |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for w in report.worst:
+        lines.append(f"| {w['match']} | {w['time']} | {w['object']} | {w['group']} | {w['quantity']} | "
+                     f"{w['predicted']:.4f} | {w['std']:.4f} | {w['actual']:.4f} | {_fmt(w['pit'], '.4f')} |")
+    return "\n".join(lines) + "\n"
 
 
 @log_app.command("info")

@@ -5,6 +5,7 @@ use goalmine_core::ParamError;
 use goalmine_engine::EngineError;
 use goalmine_log::LogError;
 use goalmine_play::MatchError;
+use goalmine_replay::ReplayError;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -23,6 +24,19 @@ pub enum Error {
     UnknownName { arg: &'static str, what: &'static str, found: String, expected: Vec<String> },
     /// A match or tournament that could not run.
     Match(MatchError),
+    /// A replay whose logs do not belong together, or that was stopped.
+    Replay(ReplayError),
+}
+
+impl From<ReplayError> for Error {
+    fn from(e: ReplayError) -> Self {
+        match e {
+            ReplayError::Log(l) => Error::Log(Box::new(l)),
+            ReplayError::Engine(x) => x.into(),
+            ReplayError::Param(p) => Error::Param(p),
+            other => Error::Replay(other),
+        }
+    }
 }
 
 impl From<MatchError> for Error {
@@ -97,6 +111,9 @@ impl Error {
             Error::Match(e @ MatchError::Log { .. }) => ("LogFileError", e.kind(), e.to_string()),
             Error::Match(e @ (MatchError::Panicked { .. } | MatchError::Cancelled { .. })) => ("EngineError", e.kind(), e.to_string()),
             Error::Match(e) => ("ParamError", e.kind(), e.to_string()),
+            Error::Replay(e @ ReplayError::UnknownParameter { .. }) => ("ParamError", e.kind(), e.to_string()),
+            Error::Replay(e @ ReplayError::Cancelled) => ("EngineError", e.kind(), e.to_string()),
+            Error::Replay(e) => ("LogError", e.kind(), e.to_string()),
         }
     }
 }

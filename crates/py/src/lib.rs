@@ -15,6 +15,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod replay;
 
 use goalmine_core::{Profile, ServerParams};
 use goalmine_engine::lab;
@@ -68,6 +69,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(profile_names, m)?)?;
     m.add_function(wrap_pyfunction!(server_params, m)?)?;
     m.add_function(wrap_pyfunction!(kick_noise, m)?)?;
+    m.add_function(wrap_pyfunction!(replay::replay_logs, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcg, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcl, m)?)?;
     m.add_function(wrap_pyfunction!(logs::log_info, m)?)?;

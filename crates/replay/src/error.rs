@@ -9,17 +9,20 @@ pub enum ReplayError {
     Log(#[from] LogError),
     #[error(transparent)]
     Engine(#[from] EngineError),
-    /// No player line of the rcl comes from either team of the rcg.
-    #[error("{rcl}: this command log is not of the game log's match: the rcg's teams are {rcg_teams:?}, the rcl's commands come from {rcl_teams:?}")]
-    NotThisMatch { rcl: String, rcg_teams: Vec<String>, rcl_teams: Vec<String> },
-    /// The rcl's commands do not line up with the rcg's command counters.
+    /// The rcl is of another match: no player line from either team of the
+    /// rcg, or commands that match the rcg's counters at no shift of cycles.
+    #[error("{rcl}: this command log is not of the match of {rcg}: {reason}")]
+    NotThisMatch { rcg: String, rcl: String, reason: String },
+    /// The rcl's commands line up with the rcg's command counters only when
+    /// shifted by `best_shift` cycles.
     #[error(
-        "{rcl}: the commands do not line up with {rcg}: the body command of only {:.1} % of {compared} player-cycles matches the counter that went up in the game log (expected >= {:.0} %){}",
+        "{rcl}: the cycles do not line up with {rcg}: the body command of only {:.1} % of {compared} player-cycles matches the counter that went up in the game log (expected >= {:.0} %); shifted by {:+} cycles {:.1} % would match",
         agreement * 100.0,
         crate::input::MIN_COMMAND_AGREEMENT * 100.0,
-        best_shift.map_or(String::new(), |(s, a)| format!("; shifted by {s:+} cycles {:.1} % would match (misaligned cycles)", a * 100.0))
+        best_shift.0,
+        best_shift.1 * 100.0
     )]
-    Misaligned { rcg: String, rcl: String, agreement: f64, compared: usize, best_shift: Option<(i64, f64)> },
+    Misaligned { rcg: String, rcl: String, agreement: f64, compared: usize, best_shift: (i64, f64) },
     /// The rcg has no pair of consecutive frames to replay.
     #[error("{rcg}: no cycle to replay (no two consecutive shows in the replayed play modes)")]
     NothingToReplay { rcg: String },

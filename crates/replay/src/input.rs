@@ -92,7 +92,7 @@ fn match_name(path: &Path) -> String {
 
 /// The commands of every time, from the last sub-step of that time (the one
 /// whose show is frame t; earlier sub-steps are stoppage steps).
-fn commands_by_time(rcg: &Rcg, rcl: &Rcl, rcl_path: &Path) -> Result<HashMap<u32, [ClientCommand; 22]>, ReplayError> {
+fn commands_by_time(rcg: &Rcg, rcl: &Rcl, rcg_path: &Path, rcl_path: &Path) -> Result<HashMap<u32, [ClientCommand; 22]>, ReplayError> {
     let mut last_stoppage: HashMap<u32, u32> = HashMap::new();
     for e in &rcl.entries {
         let s = last_stoppage.entry(e.time).or_insert(0);
@@ -126,10 +126,11 @@ fn commands_by_time(rcg: &Rcg, rcl: &Rcl, rcl_path: &Path) -> Result<HashMap<u32
     if ours == 0 {
         let mut teams: Vec<_> = foreign.into_keys().collect();
         teams.sort();
+        let rcg_teams: Vec<String> = rcg.teams.iter().map(|t| t.clone().unwrap_or_default()).collect();
         return Err(ReplayError::NotThisMatch {
+            rcg: rcg_path.display().to_string(),
             rcl: rcl_path.display().to_string(),
-            rcg_teams: rcg.teams.iter().map(|t| t.clone().unwrap_or_default()).collect(),
-            rcl_teams: teams,
+            reason: format!("the game log's teams are {rcg_teams:?}, the command log's players are of {teams:?}"),
         });
     }
     Ok(out)
@@ -215,7 +216,7 @@ pub fn load_match(rcg_path: &Path, rcl_path: &Path, all_modes: bool) -> Result<M
     let rcl = read_rcl(rcl_path)?;
     let mut warnings: Vec<String> = rcg.warnings.iter().chain(&rcl.warnings).map(|w| w.to_string()).collect();
     let profile = rcg.header.profile();
-    let commands = commands_by_time(&rcg, &rcl, rcl_path)?;
+    let commands = commands_by_time(&rcg, &rcl, rcg_path, rcl_path)?;
     let mut pairs = replayable_pairs(&rcg.frames, all_modes);
     if pairs.is_empty() {
         return Err(ReplayError::NothingToReplay { rcg: rcg_path.display().to_string() });
@@ -241,12 +242,19 @@ pub fn load_match(rcg_path: &Path, rcl_path: &Path, all_modes: bool) -> Result<M
                 (s, if c == 0 { 0.0 } else { a as f64 / c as f64 })
             })
             .max_by(|a, b| a.1.total_cmp(&b.1));
-        return Err(ReplayError::Misaligned {
-            rcg: rcg_path.display().to_string(),
-            rcl: rcl_path.display().to_string(),
-            agreement: share,
-            compared,
-            best_shift: best.filter(|b| b.1 >= MIN_COMMAND_AGREEMENT),
+        let (rcg, rcl) = (rcg_path.display().to_string(), rcl_path.display().to_string());
+        return Err(match best.filter(|b| b.1 >= MIN_COMMAND_AGREEMENT) {
+            Some(best_shift) => ReplayError::Misaligned { rcg, rcl, agreement: share, compared, best_shift },
+            None => ReplayError::NotThisMatch {
+                rcg,
+                rcl,
+                reason: format!(
+                    "its body commands match the counters that went up in the game log at {:.1} % of {compared} player-cycles, and at no more than {:.1} % when shifted by up to 3 cycles (expected >= {:.0} %)",
+                    share * 100.0,
+                    best.map_or(0.0, |b| b.1) * 100.0,
+                    MIN_COMMAND_AGREEMENT * 100.0
+                ),
+            },
         });
     }
     let hidden = hidden_states(&rcg.frames, &profile);

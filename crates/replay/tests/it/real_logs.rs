@@ -6,12 +6,15 @@ use goalmine_replay::{load_match, replay, ReplayError, ReplayOptions};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/real-logs/rcssserver-19");
+/// `shared/data/real-logs/rcssserver-19` in the nearest folder above the crate that has it.
+fn real_logs() -> Option<PathBuf> {
+    Path::new(env!("CARGO_MANIFEST_DIR")).ancestors().map(|a| a.join("shared/data/real-logs/rcssserver-19")).find(|d| d.is_dir())
+}
 const SHORT: &str = "20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4";
 const OTHER: &str = "20261213191635-HELIOS_A_3-vs-HELIOS_B_3";
 
 fn log(name: &str, ext: &str) -> Option<PathBuf> {
-    let p = Path::new(DIR).join(format!("{name}.{ext}.gz"));
+    let p = real_logs()?.join(format!("{name}.{ext}.gz"));
     p.exists().then_some(p)
 }
 
@@ -36,7 +39,21 @@ fn an_rcl_of_another_match_is_refused() {
     let err = load_match(&rcg, &rcl, false).unwrap_err();
     assert_eq!(err.kind(), "rcl_not_this_match", "{err}");
     let msg = err.to_string();
-    assert!(msg.contains("HELIOS_A_1_2") && msg.contains("HELIOS_A_3"), "{msg}");
+    // Same team names (HELIOS_A, HELIOS_B): told apart by the commands.
+    assert!(msg.contains("HELIOS_A_1_2") && msg.contains("HELIOS_A_3") && msg.contains("no more than"), "{msg}");
+}
+
+#[test]
+fn an_rcl_of_other_teams_is_refused_by_name() {
+    let (Some(rcg), Some(rcl)) = (log(SHORT, "rcg"), log(SHORT, "rcl")) else { return };
+    let dir = temp_dir("teams");
+    std::fs::create_dir_all(&dir).unwrap();
+    let renamed = dir.join("renamed.rcl");
+    std::fs::write(&renamed, String::from_utf8(gunzip(&rcl)).unwrap().replace("HELIOS_", "CYRUS_")).unwrap();
+    let err = load_match(&rcg, &renamed, false).unwrap_err();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(err.kind(), "rcl_not_this_match", "{err}");
+    assert!(err.to_string().contains("CYRUS_A"), "{err}");
 }
 
 /// The rcl with every time shifted by `shift` cycles.
@@ -63,7 +80,7 @@ fn misaligned_cycles_are_refused_with_the_shift_that_would_fit() {
     assert_eq!(err.kind(), "rcl_misaligned", "{err}");
     let ReplayError::Misaligned { best_shift, agreement, .. } = &err else { unreachable!() };
     assert!(*agreement < 0.9);
-    assert_eq!(best_shift.map(|b| b.0), Some(2), "{err}");
+    assert_eq!(best_shift.0, 2, "{err}");
     assert!(err.to_string().contains("shifted by +2 cycles"), "{err}");
 }
 
