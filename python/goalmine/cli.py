@@ -108,6 +108,8 @@ def replay_cmd(
     all_modes: Annotated[bool, typer.Option(help="Replay every play mode, not only play_on.")] = False,
     set_param: Annotated[list[str] | None, typer.Option(
         "--set", help="NAME=VALUE: change an engine parameter against the log's (repeatable).")] = None,
+    position_rounding: Annotated[bool, typer.Option(
+        help="Draw the printed rounding of positions afresh in every draw (off: printed positions taken as exact).")] = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON instead of tables.")] = False,
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write report.json, table.md and PIT "
                                                                         "histograms (PNG) to this directory.")] = None,
@@ -135,7 +137,8 @@ def replay_cmd(
         def advance(done: int, total: int) -> None:
             progress.update(task, completed=done, total=total)
 
-        report = _run(lambda: replay_mod.replay(pairs, draws, seed, threads, all_modes, overrides, advance))
+        report = _run(lambda: replay_mod.replay(pairs, draws, seed, threads, all_modes, overrides, advance,
+                                                position_rounding))
     for w in report.warnings:
         err.print(f"[yellow]warning[/]: {w}", highlight=False)
     table_md = _replay_markdown(report)

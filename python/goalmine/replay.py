@@ -114,17 +114,19 @@ def pair_logs(paths: Sequence[str | Path]) -> tuple[list[tuple[Path, Path]], lis
 
 def replay(pairs: Sequence[tuple[str | Path, str | Path]], draws: int = 200, seed: int = 1, threads: int = 0,
            all_modes: bool = False, overrides: Sequence[tuple[str, str]] = (),
-           progress: Callable[[int, int], None] | None = None) -> ReplayReport:
+           progress: Callable[[int, int], None] | None = None, position_rounding: bool = True) -> ReplayReport:
     """Replays each (rcg, rcl) pair through the engine, ``draws`` noise draws per cycle.
 
     ``threads`` 0 uses every core; ``overrides`` (name, value) change a server
     or player-type parameter of the engine against the log's (to see what a
-    wrong parameter does); ``progress(done, total)`` is called as cycles finish.
+    wrong parameter does); ``progress(done, total)`` is called as cycles finish;
+    ``position_rounding`` False takes the printed positions as exact instead of
+    drawing their rounding afresh in every draw (velocities and angles always are).
     Raises ``goalmine.errors.LogError`` for an rcl that is not the rcg's match
     (kind ``rcl_not_this_match``) or whose cycles do not line up (``rcl_misaligned``).
     """
     text = _core.replay_logs([(str(g), str(c)) for g, c in pairs], draws, seed, threads, all_modes,
-                             [(str(k), str(v)) for k, v in overrides], progress)
+                             [(str(k), str(v)) for k, v in overrides], progress, position_rounding)
     return ReplayReport(json.loads(text))
 
 

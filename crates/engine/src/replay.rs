@@ -15,7 +15,7 @@ use crate::referee::clock::half_end;
 use crate::world::World;
 use crate::EngineError;
 use goalmine_core::show_precision::{unit, ANGLE_DECIMALS, POS_DECIMALS, VEL_DECIMALS};
-use goalmine_core::{normalize_angle, state, ClientCommand, Frame, PlayerType, Profile, Rng, Vec2};
+use goalmine_core::{normalize_angle, state, ClientCommand, Frame, PlayerId, PlayerType, Profile, Rng, Vec2};
 
 /// What the server keeps per player that a show record does not print.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -114,6 +114,13 @@ impl ReplayStart {
         Ok(ReplayStart { world })
     }
 
+    /// The player who touched the ball last (kick, tackle, catch or
+    /// collision) before the frame: the referee's choice between a corner
+    /// kick and a goal kick, or whose kick-in it is, depends on it.
+    pub fn set_last_touch(&mut self, player: Option<PlayerId>) {
+        self.world.referee.last_touch = player;
+    }
+
     /// The world as set from the frame.
     pub fn world(&self) -> &World {
         &self.world
@@ -173,7 +180,7 @@ fn jitter(world: &mut World, r: Rounding) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use goalmine_core::{BodyCommand, PlayMode, PlayerId, Side};
+    use goalmine_core::{BodyCommand, PlayMode, Side};
 
     fn start_frame() -> (Profile, World, Frame) {
         let profile = Profile::v19();

@@ -3,7 +3,7 @@
 //! checks that the two files belong together.
 
 use crate::error::ReplayError;
-use goalmine_core::{state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerType, Profile, Side};
+use goalmine_core::{state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, PlayerType, Profile, Side};
 use goalmine_engine::replay::HiddenState;
 use goalmine_log::{read_rcg, read_rcl, Command, Rcg, Rcl, RclEvent, Sender};
 use std::collections::{HashMap, HashSet};
@@ -28,6 +28,8 @@ pub struct Cycle {
     /// t or t+1, or another mode in frame t+1): a drop ball, say, may go
     /// back to play_on within the step and leave the frames' mode unchanged.
     pub mode_change: bool,
+    /// The last player to touch the ball up to frame t.
+    pub last_touch: Option<PlayerId>,
 }
 
 /// A paired rcg + rcl, ready to replay.
@@ -207,6 +209,28 @@ fn hidden_states(frames: &[Frame], profile: &Profile) -> Vec<[HiddenState; 22]> 
     out
 }
 
+/// The last player to touch the ball up to each frame, from the frames'
+/// state bits: a tackle that got the ball first (a kick and a tackle in one
+/// cycle: the log's referee calls show the tackler as the last toucher),
+/// then a kick, a catch, a collision with the ball.
+fn last_touches(frames: &[Frame]) -> Vec<Option<PlayerId>> {
+    let mut last = None;
+    let mut out = Vec::with_capacity(frames.len());
+    for (i, f) in frames.iter().enumerate() {
+        let new_tackle = |k: usize| i > 0 && f.players[k].counters.tackle > frames[i - 1].players[k].counters.tackle;
+        let touched = |test: &dyn Fn(usize) -> bool| (0..22).find(|&k| f.players[k].is_enabled() && test(k));
+        let toucher = touched(&|k| new_tackle(k) && f.players[k].has(state::TACKLE) && !f.players[k].has(state::TACKLE_FAULT))
+            .or_else(|| touched(&|k| f.players[k].kicked()))
+            .or_else(|| touched(&|k| f.players[k].caught()))
+            .or_else(|| touched(&|k| f.players[k].has(state::BALL_COLLIDE)));
+        if let Some(k) = toucher {
+            last = Some(f.players[k].id());
+        }
+        out.push(last);
+    }
+    out
+}
+
 /// Reads and pairs an rcg and its rcl. Refuses an rcl of another match (no
 /// command from either of the rcg's teams) or one whose cycles do not line
 /// up with the rcg's command counters; a truncated file gives what it holds
@@ -259,6 +283,7 @@ pub fn load_match(rcg_path: &Path, rcl_path: &Path, all_modes: bool) -> Result<M
     }
     let hidden = hidden_states(&rcg.frames, &profile);
     let calls: HashSet<u32> = rcl.referee_calls().map(|(t, _, _)| t).collect();
+    let touches = last_touches(&rcg.frames);
     let cycles = pairs
         .into_iter()
         .map(|i| {
@@ -268,6 +293,7 @@ pub fn load_match(rcg_path: &Path, rcl_path: &Path, all_modes: bool) -> Result<M
                 commands: commands.get(&now.time).copied().unwrap_or([ClientCommand::NONE; 22]),
                 hidden: hidden[i],
                 mode_change: now.play_mode != next.play_mode || calls.contains(&now.time) || calls.contains(&next.time),
+                last_touch: touches[i],
             }
         })
         .collect();
@@ -280,4 +306,53 @@ pub fn load_match(rcg_path: &Path, rcl_path: &Path, all_modes: bool) -> Result<M
         command_agreement: share,
         warnings,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame_with(bits: &[(usize, u32, u32)]) -> Frame {
+        let mut f = Frame::empty();
+        for p in f.players.iter_mut() {
+            p.state = state::STAND;
+        }
+        for &(k, s, tackles) in bits {
+            f.players[k].state = state::STAND | s;
+            f.players[k].counters.tackle = tackles;
+        }
+        f
+    }
+
+    #[test]
+    fn the_last_toucher_is_the_tackler_when_a_kick_and_a_tackle_meet() {
+        let frames = vec![
+            frame_with(&[]),
+            frame_with(&[(10, state::KICK, 0)]),
+            frame_with(&[]),
+            // l11 kicks and r4 tackles the ball in the same cycle (rcssserver gave r4 the ball's touch).
+            frame_with(&[(10, state::KICK, 0), (14, state::TACKLE, 1)]),
+            // r4 still frozen with its bit: not a new touch; l3 bumps the ball.
+            frame_with(&[(14, state::TACKLE, 1), (2, state::BALL_COLLIDE, 0)]),
+        ];
+        let touches = last_touches(&frames);
+        let ids: Vec<Option<String>> = touches.iter().map(|t| t.map(|p| format!("{}{}", p.side.letter(), p.unum))).collect();
+        assert_eq!(ids, [None, Some("l11".into()), Some("l11".into()), Some("r4".into()), Some("l3".into())]);
+    }
+
+    #[test]
+    fn a_tackler_is_frozen_while_the_next_frame_keeps_its_bit() {
+        let profile = Profile::v19();
+        let frames = vec![
+            frame_with(&[]),
+            frame_with(&[(4, state::TACKLE_FAULT, 1)]),
+            frame_with(&[(4, state::TACKLE_FAULT, 1)]),
+            frame_with(&[]),
+        ];
+        let h = hidden_states(&frames, &profile);
+        let frozen: Vec<bool> = h.iter().map(|h| h[4].tackle_cycles > 0).collect();
+        // Step 0 makes the tackle; step 1 is frozen (frame 2 keeps the bit without a
+        // new tackle); step 2 is not (frame 3 has dropped it).
+        assert_eq!(frozen, [false, true, false, false]);
+    }
 }

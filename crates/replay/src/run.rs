@@ -29,11 +29,15 @@ pub struct ReplayOptions {
     pub overrides: Vec<(String, String)>,
     /// Worst cases kept per group.
     pub worst_per_group: usize,
+    /// Draw the positions' printed rounding afresh in every draw (the
+    /// velocities' and angles' always are); off takes the printed
+    /// positions as exact.
+    pub position_rounding: bool,
 }
 
 impl Default for ReplayOptions {
     fn default() -> Self {
-        ReplayOptions { draws: 200, seed: 1, threads: 0, all_modes: false, overrides: Vec::new(), worst_per_group: 10 }
+        ReplayOptions { draws: 200, seed: 1, threads: 0, all_modes: false, overrides: Vec::new(), worst_per_group: 10, position_rounding: true }
     }
 }
 
@@ -125,11 +129,16 @@ fn replay_cycle(
     w: &mut WorkerTally,
 ) -> Result<(), ReplayError> {
     let (now, next) = (&input.frames[cycle.index], &input.frames[cycle.index + 1]);
-    let start = ReplayStart::new(&params.0, &params.1, now, &cycle.hidden)?;
+    let mut start = ReplayStart::new(&params.0, &params.1, now, &cycle.hidden)?;
+    start.set_last_touch(cycle.last_touch);
     let seed = opts.seed ^ (u64::from(now.time) << 20) ^ (cycle.index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     let draws = &mut w.draws;
     let mut first: Option<World> = None;
-    start.step_draws(&cycle.commands, opts.draws, seed, Rounding::show_record(), &mut w.scratch, |k, world| {
+    let mut rounding = Rounding::show_record();
+    if !opts.position_rounding {
+        rounding.pos = 0.0;
+    }
+    start.step_draws(&cycle.commands, opts.draws, seed, rounding, &mut w.scratch, |k, world| {
         let row = &mut draws[k * SLOTS..(k + 1) * SLOTS];
         for j in 0..OBJECTS {
             for q in Quantity::ALL {
