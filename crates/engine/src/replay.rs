@@ -29,7 +29,8 @@ pub struct HiddenState {
 }
 
 /// The half-widths of the printed rounding of a show record: each draw moves
-/// the recorded value by a uniform amount within them.
+/// the recorded value by a uniform amount within them (velocity components
+/// printed as 0 excepted, see [`ReplayStart::step_draws`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rounding {
     pub pos: f64,
@@ -128,7 +129,9 @@ impl ReplayStart {
 
     /// Steps `draws` copies of the start world with `commands` (l1..l11,
     /// r1..r11), each with its own generator (`seed`, then the draw's index)
-    /// and its own draw of the printed rounding, and hands each stepped world
+    /// and its own draw of the printed rounding (a velocity component printed
+    /// as 0 stays 0: decayed velocities sit far below half a printed unit),
+    /// and hands each stepped world
     /// to `each` with the draw's index. `scratch` is reused between calls.
     pub fn step_draws(
         &self,
@@ -163,14 +166,30 @@ fn shift(rng: &mut Rng, v: &mut Vec2, half: f64) {
     }
 }
 
+/// A velocity's rounding, except for components printed as 0: those are
+/// kept at 0. Velocities decay geometrically (a player's by 0.4 a cycle), so
+/// one printed as 0 is almost always far below half the printed unit, not
+/// spread uniformly within it (a uniform draw there makes standing players
+/// drift by up to half a unit a cycle, which the real logs do not show).
+fn shift_velocity(rng: &mut Rng, v: &mut Vec2, half: f64) {
+    if half > 0.0 {
+        if v.x != 0.0 {
+            v.x += rng.uniform(-half, half);
+        }
+        if v.y != 0.0 {
+            v.y += rng.uniform(-half, half);
+        }
+    }
+}
+
 fn jitter(world: &mut World, r: Rounding) {
     let rng = &mut world.rng;
     shift(rng, &mut world.ball.pos, r.pos);
-    shift(rng, &mut world.ball.vel, r.vel);
+    shift_velocity(rng, &mut world.ball.vel, r.vel);
     world.referee.prev_ball = world.ball.pos;
     for p in world.players.iter_mut().filter(|p| p.enabled) {
         shift(rng, &mut p.pos, r.pos);
-        shift(rng, &mut p.vel, r.vel);
+        shift_velocity(rng, &mut p.vel, r.vel);
         if r.angle > 0.0 {
             p.body = normalize_angle(p.body + rng.uniform(-r.angle, r.angle).to_radians());
         }
