@@ -3,7 +3,7 @@
 
 use crate::rcg::Rcg;
 use crate::rcl::{Command, Rcl, RclEvent, Sender};
-use goalmine_core::{BodyCommand, PlayerId, Side};
+use goalmine_core::{BodyCommand, PlayerId};
 use std::collections::HashMap;
 
 /// One successful kick seen in the rcg and the rcl command that made it.
@@ -42,13 +42,7 @@ pub fn rcl_kicks(rcg: &Rcg, rcl: &Rcl) -> HashMap<PlayerId, Vec<(usize, u32, f64
     let mut m: HashMap<PlayerId, Vec<(usize, u32, f64, f64)>> = HashMap::new();
     for (i, e) in rcl.entries.iter().enumerate() {
         let RclEvent::Commands { sender: Sender::Player { team, unum }, commands } = &e.event else { continue };
-        let side = if rcg.teams[0].as_deref() == Some(team.as_str()) {
-            Side::Left
-        } else if rcg.teams[1].as_deref() == Some(team.as_str()) {
-            Side::Right
-        } else {
-            continue;
-        };
+        let Some(side) = rcg.side_of_team(team) else { continue };
         for c in commands {
             if let Command::Body(BodyCommand::Kick { power, dir }) = c {
                 m.entry(PlayerId { side, unum: *unum }).or_default().push((i, e.time, *power, *dir));

@@ -93,7 +93,7 @@ impl Group {
     }
 }
 
-const COLLIDED: u32 = state::PLAYER_COLLIDE | state::BALL_COLLIDE | state::POST_COLLIDE;
+pub(crate) const COLLIDED: u32 = state::PLAYER_COLLIDE | state::BALL_COLLIDE | state::POST_COLLIDE;
 
 /// Direction of a dash's push relative to the body (deg, in [-180, 180]).
 fn dash_direction(power: f64, dir: f64) -> f64 {

@@ -3,7 +3,7 @@
 //! checks that the two files belong together.
 
 use crate::error::ReplayError;
-use goalmine_core::{state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, PlayerType, Profile, Side};
+use goalmine_core::{state, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, PlayerType, Profile};
 use goalmine_engine::replay::HiddenState;
 use goalmine_log::{read_rcg, read_rcl, Command, Rcg, Rcl, RclEvent, Sender};
 use std::collections::{HashMap, HashSet};
@@ -104,11 +104,7 @@ fn commands_by_time(rcg: &Rcg, rcl: &Rcl, rcg_path: &Path, rcl_path: &Path) -> R
     let (mut ours, mut foreign) = (0usize, HashMap::<String, usize>::new());
     for e in &rcl.entries {
         let RclEvent::Commands { sender: Sender::Player { team, unum }, commands } = &e.event else { continue };
-        let side = if rcg.teams[0].as_deref() == Some(team.as_str()) {
-            Side::Left
-        } else if rcg.teams[1].as_deref() == Some(team.as_str()) {
-            Side::Right
-        } else {
+        let Some(side) = rcg.side_of_team(team) else {
             *foreign.entry(team.clone()).or_insert(0) += 1;
             continue;
         };

@@ -3,7 +3,7 @@
 //! in the draws (PIT, z) and the deterministic quantities compared.
 
 use crate::error::ReplayError;
-use crate::groups::{ball_group, player_group, Group};
+use crate::groups::{ball_group, player_group, Group, COLLIDED};
 use crate::input::{Cycle, MatchInput};
 use crate::pit::{outside_99, randomized_pit};
 use crate::stats::{Case, Check, Quantity, Tally};
@@ -256,7 +256,8 @@ fn deterministic_checks(input: &MatchInput, params: &(Profile, Vec<PlayerType>),
         let h = &cycle.hidden[j];
         let frozen = h.tackle_cycles > 0 || h.foul_cycles > 0;
         let group = player_group(now, next, j, &cycle.commands[j], frozen, cycle.mode_change);
-        let moved = matches!(group, Group::Catching | Group::Colliding);
+        // A collision moves a player whatever its group (a tackler that collided, say).
+        let moved = matches!(group, Group::Catching | Group::Colliding) || pb.state & COLLIDED != 0;
         let Some(pt) = params.1.get(pa.player_type as usize) else { continue };
         if !moved {
             decay_check(t, Check::PlayerDecay, j, pt.player_decay, (pa.pos.x, pa.pos.y), (pb.pos.x, pb.pos.y), (pb.vel.x, pb.vel.y));

@@ -115,6 +115,17 @@ pub struct Rcg {
 }
 
 impl Rcg {
+    /// The side a team name plays on (the rcl names players by team).
+    pub fn side_of_team(&self, team: &str) -> Option<goalmine_core::Side> {
+        if self.teams[0].as_deref() == Some(team) {
+            Some(goalmine_core::Side::Left)
+        } else if self.teams[1].as_deref() == Some(team) {
+            Some(goalmine_core::Side::Right)
+        } else {
+            None
+        }
+    }
+
     /// The last team record's score (the final score of a finished match).
     pub fn final_score(&self) -> Option<[u32; 2]> {
         self.team_changes.last().map(|t| t.score)
