@@ -27,7 +27,7 @@ fn read_and_detect(path: &Path) -> (usize, usize) {
         if let Ok(Record::Show(f)) = r {
             let d = det.get_or_insert_with(|| {
                 let h = reader.header();
-                let p = Profile { name: "log".into(), server: h.server.clone(), player: h.player.clone(), rules: Profile::rules_for(&h.server) };
+                let p = h.profile();
                 ShotDetector::new(&p, DetectorOptions::default()).with_player_types(h.player_types.clone())
             });
             d.push_owned(f);
@@ -67,7 +67,7 @@ fn bench(c: &mut Criterion) {
         let mut r = r;
         let _ = r.by_ref().find(|x| matches!(x, Ok(Record::Show(_))));
         let h = r.header();
-        Profile { name: "log".into(), server: h.server.clone(), player: h.player.clone(), rules: Profile::rules_for(&h.server) }
+        h.profile()
     };
     c.bench_function("detect_only_6749_frames", |b| {
         b.iter(|| {

@@ -1,6 +1,6 @@
 //! Prints the shots and blocked kicks the detector finds in game logs, with the
 //! goals and catches of each log: `cargo run --release -p goalmine-mining --example shots -- LOG...`.
-use goalmine_core::{PlayMode, Profile};
+use goalmine_core::PlayMode;
 use goalmine_log::{RcgReader, ReadOptions, Record};
 use goalmine_mining::{DetectorOptions, ShotDetector};
 
@@ -17,7 +17,7 @@ fn main() {
             let Record::Show(f) = r.unwrap() else { continue };
             if det.is_none() {
                 let h = reader.header();
-                let profile = Profile { name: "log".into(), server: h.server.clone(), player: h.player.clone(), rules: Profile::rules_for(&h.server) };
+                let profile = h.profile();
                 det = Some(ShotDetector::new(&profile, DetectorOptions::default()).with_player_types(h.player_types.clone()));
             }
             for (i, p) in f.players.iter().enumerate() {

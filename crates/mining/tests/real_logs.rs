@@ -3,7 +3,7 @@
 //! goals from the play modes and the score, catches from the goalie's CATCH
 //! flag and the last ball mover before it.
 
-use goalmine_core::{state, Frame, PlayerId, Profile, Vec2};
+use goalmine_core::{state, Frame, PlayerId, Vec2};
 use goalmine_log::{RcgReader, ReadOptions, Record};
 use goalmine_mining::{DetectorOptions, Detections, Outcome, ShotDetector, DEFAULT_MIN_GOAL_LINE_SPEED};
 use std::path::PathBuf;
@@ -31,7 +31,7 @@ fn read_with(path: &PathBuf, opts: &[DetectorOptions]) -> (Vec<Frame>, Vec<Detec
         let Record::Show(f) = r.unwrap() else { continue };
         if det.is_empty() {
             let h = reader.header();
-            let profile = Profile { name: "log".into(), server: h.server.clone(), player: h.player.clone(), rules: Profile::rules_for(&h.server) };
+            let profile = h.profile();
             det = opts.iter().map(|o| ShotDetector::new(&profile, *o).with_player_types(h.player_types.clone())).collect();
         }
         for d in det.iter_mut() {

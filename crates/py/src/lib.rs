@@ -15,6 +15,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod replay;
 mod view;
 
 use goalmine_core::{Profile, ServerParams};
@@ -126,6 +127,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pitch_geometry, m)?)?;
     m.add_function(wrap_pyfunction!(player_state_bits, m)?)?;
     m.add_function(wrap_pyfunction!(kick_noise, m)?)?;
+    m.add_function(wrap_pyfunction!(replay::replay_logs, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcg, m)?)?;
     m.add_function(wrap_pyfunction!(logs::read_rcl, m)?)?;
     m.add_function(wrap_pyfunction!(logs::log_info, m)?)?;

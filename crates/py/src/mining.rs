@@ -3,7 +3,7 @@
 
 use crate::detach;
 use crate::error::Error;
-use goalmine_core::{BodyCommand, Profile, Rules};
+use goalmine_core::{BodyCommand, Profile};
 use goalmine_engine::lab;
 use goalmine_log::{read_rcl_with, LogError, RcgReader, ReadOptions, Record};
 use goalmine_mining::{
@@ -51,18 +51,6 @@ struct FileResult {
     rcl_confirmed: usize,
 }
 
-/// The profile a log's parameters describe: its `server_param` and
-/// `player_param` values, with the rules of the era they belong to; named
-/// after that era (`v19` or `v11`).
-pub(crate) fn log_profile(header: &goalmine_log::Header) -> Profile {
-    if header.server_raw.is_empty() {
-        return Profile::v19();
-    }
-    let rules = Profile::rules_for(&header.server);
-    let name = if rules == Rules::v11() { "v11" } else { "v19" };
-    Profile { name: name.into(), server: header.server.clone(), player: header.player.clone(), rules }
-}
-
 /// `20261213191635-HELIOS_A_3-vs-HELIOS_B_3` for `.../20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz`.
 fn match_id(path: &str) -> String {
     let name = Path::new(path).file_name().map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned());
@@ -92,7 +80,7 @@ fn extract_one(path: &str, opts: DetectorOptions, lenient: bool, refit: bool) ->
             Record::Show(f) => {
                 let d = det.get_or_insert_with(|| {
                     let h = reader.header();
-                    let profile = log_profile(h);
+                    let profile = h.profile();
                     let opts = DetectorOptions { sigma: sigma_for(&profile, refit), ..opts };
                     ShotDetector::new(&profile, opts).with_player_types(h.player_types.clone())
                 });
@@ -115,7 +103,7 @@ fn extract_one(path: &str, opts: DetectorOptions, lenient: bool, refit: bool) ->
     let warnings = reader.warnings().iter().map(|w| w.to_string()).collect();
     let (frames, profile, found) = match det {
         Some(d) => (d.frames_seen(), d.profile().name.clone(), d.finish()),
-        None => (0, log_profile(reader.header()).name, Default::default()),
+        None => (0, reader.header().profile().name, Default::default()),
     };
     let from = Provenance {
         source: path.to_string(),

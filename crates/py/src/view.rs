@@ -6,7 +6,6 @@
 use crate::detach;
 use crate::error::Error;
 use crate::experiment::policy_error;
-use crate::mining::log_profile;
 use goalmine_core::{PlayerId, Side};
 use goalmine_engine::Observation;
 use goalmine_log::{read_rcg_with, ReadOptions};
@@ -62,7 +61,7 @@ pub fn shot_views<'py>(
         shots.iter().map(|(c, s, side, unum)| shooter_id(side, *unum).map(|id| (*c, *s, id))).collect::<Result<_, _>>()?;
     let views = detach::run(py, move || {
         let rcg = read_rcg_with(&path, ReadOptions { lenient, ..ReadOptions::default() })?;
-        let profile = log_profile(&rcg.header);
+        let profile = rcg.header.profile();
         let types = &rcg.header.player_types;
         let out: Vec<_> = keys
             .iter()
