@@ -116,7 +116,15 @@ def test_compare_cli_on_the_shared_real_logs(tmp_path: Path) -> None:
                  "goalie_position.png"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "engine-logs").glob("*.rcg.gz"))) == 2
-    assert "P(goal) by the goalie" in (out / "index.html").read_text()
+    page = (out / "index.html").read_text()
+    assert "P(goal) by the goalie" in page
+    # one replay a side, of its match with the most shots, linked from the page
+    sides = {r["side"]: r for r in doc["replays"]}
+    assert set(sides) == {"real", "engine"}
+    real_most = max(doc["real"]["matches"], key=lambda m: m["shots"])
+    assert sides["real"]["log"] == real_most["log"] and sides["real"]["shots"] >= 1
+    for r in sides.values():
+        assert (out / r["page"]).stat().st_size > 100_000 and f"src='{r['page']}'" in page
 
 
 def test_compare_without_logs_or_an_engine_side_says_so(tmp_path: Path) -> None:

@@ -120,6 +120,19 @@ def write_report(c: Comparison, out: Path) -> list[Path]:
     checks = (_table(pd.DataFrame(c.checks), "Reach-margin bins with >= 10 real shots: is the engine's P(goal) "
                      "inside the real 95% interval?") if c.checks else
               report.note("No reach-margin bin has 10 real shots: nothing to check."))
+    replays = []
+    if c.replays:
+        links = [[r["side"], r["teams"], r["shots"], f"<a href='{report.esc(r['page'])}'>{report.esc(r['page'])}</a>"]
+                 for r in c.replays]
+        frames = "".join(f"<iframe src='{report.esc(r['page'])}' title='{report.esc(r['side'])} replay' "
+                         "style='width:49%;height:34em;border:1px solid #ccc'></iframe>" for r in c.replays)
+        replays.append(report.section(
+            "Replays side by side (goalmine view)",
+            "<p>Each side's match with the most shots; press n / p for the next or previous shot.</p>",
+            "<table><thead><tr><th>side</th><th>match</th><th>shots</th><th>replay</th></tr></thead><tbody>"
+            + "".join("<tr>" + "".join(f"<td>{v if k == 3 else report.esc(v)}</td>" for k, v in enumerate(row))
+                      + "</tr>" for row in links) + "</tbody></table>",
+            f"<div>{frames}</div>"))
     parts = [
         report.section("P(goal) by the goalie's reach margin", checks,
                        _table(c.reach_coarse, "Coarse bins"), _table(c.reach_fine, "Fine bins"),
@@ -127,6 +140,7 @@ def write_report(c: Comparison, out: Path) -> list[Path]:
         report.section("Where shots come from", headline, _table(c.distance, "P(goal) by distance (m)"),
                        report.figure(files[1].name, "P(goal) by distance"),
                        report.figure(files[2].name, "Histogram of shot distances")),
+        *replays,
     ]
     if c.real.goalie is not None or c.engine.goalie is not None:
         files.append(_goalie_plot(c, out / "goalie_position.png"))

@@ -631,6 +631,8 @@ def compare_cmd(
     profile: Annotated[str, typer.Option(help=f"Parameter profile: {', '.join(_core.profile_names())}.")] = "v19",
     workers: Annotated[int | None, typer.Option(min=1, help="Threads (default: every core).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the comparison as JSON.")] = False,
+    replays: Annotated[bool, typer.Option(help="With -o: a replay page (goalmine view) of each side's match with "
+                                          "the most shots, linked side by side.")] = True,
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
 ) -> None:
     """The engine next to real logs: P(goal) by reach margin and distance, shot distances, AUCs,
@@ -660,7 +662,8 @@ def compare_cmd(
         step = progress.add_task("comparing", total=None)
         result = _run(lambda: compare.compare(
             real, engine_logs=engine_paths, engine_shots=engine_shots, model=model, out_dir=output,
-            workers=n_workers, seed=seed, progress=lambda text: progress.update(step, description=text)))
+            workers=n_workers, seed=seed, replays=replays,
+            progress=lambda text: progress.update(step, description=text)))
     if as_json:
         typer.echo(json.dumps(result.to_json_dict(), default=float))
         return

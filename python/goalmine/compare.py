@@ -218,6 +218,8 @@ class Comparison:
     calibration: dict[str, Any] | None
     checks: list[dict[str, Any]]
     files: list[Path] = field(default_factory=list)
+    #: Replay pages written beside the report (``goalmine view``): ``side``, ``log``, ``page`` (relative), ``shots``.
+    replays: list[dict[str, Any]] = field(default_factory=list)
 
     def to_json_dict(self) -> dict[str, Any]:
         def records(df: pd.DataFrame | None) -> list[dict[str, Any]] | None:
@@ -238,7 +240,7 @@ class Comparison:
         return {"real": side(self.real), "engine": side(self.engine), "reach_coarse": records(self.reach_coarse),
                 "reach_fine": records(self.reach_fine), "distance": records(self.distance),
                 "auc": records(self.auc), "calibration": self.calibration, "checks": self.checks,
-                "files": [str(p) for p in self.files]}
+                "files": [str(p) for p in self.files], "replays": self.replays}
 
 
 def _rates_side_by_side(real: pd.DataFrame, engine: pd.DataFrame, column: str,
@@ -279,10 +281,11 @@ def _side(name: str, paths: list[str], shots: pd.DataFrame | None, workers: int,
 def compare(real: Iterable[str | PathLike[str]], *, engine_logs: Iterable[str | PathLike[str]] = (),
             engine_shots: str | PathLike[str] | pd.DataFrame | None = None,
             model: str | PathLike[str] | None = None, out_dir: str | PathLike[str] | None = None,
-            n_boot: int = 200, workers: int = 0, seed: int = 0,
+            n_boot: int = 200, workers: int = 0, seed: int = 0, replays: bool = True,
             progress: Callable[[str], None] | None = None) -> Comparison:
     """Compares real logs with engine logs (or an engine shots table); writes ``out_dir`` if given:
-    ``index.html``, ``compare.json`` and PNG plots."""
+    ``index.html``, ``compare.json``, PNG plots and (``replays``) a replay page of each side's log with
+    the most shots under ``replays/``."""
     real_paths = data.expand_log_paths(real)
     engine_paths = data.expand_log_paths(engine_logs)
     if not real_paths:
@@ -314,5 +317,26 @@ def compare(real: Iterable[str | PathLike[str]], *, engine_logs: Iterable[str | 
     if out_dir is not None:
         from goalmine._compare_report import write_report
 
+        if replays:
+            if progress:
+                progress("replays")
+            result.replays = _write_replays(result, Path(out_dir), model)
         result.files = write_report(result, Path(out_dir))
     return result
+
+
+def _write_replays(c: Comparison, out: Path, model: str | PathLike[str] | None) -> list[dict[str, Any]]:
+    """A replay page (``goalmine view``) of each side's log with the most shots, to watch side by side."""
+    from goalmine import view
+
+    pages = []
+    (out / "replays").mkdir(parents=True, exist_ok=True)
+    for side in (c.real, c.engine):
+        if side.matches is None or side.matches.empty:
+            continue
+        row = side.matches.loc[side.matches["shots"].idxmax()]
+        page = out / "replays" / f"{side.name}.html"
+        replay = view.write_replay(row["log"], page, model=model, lenient=True)
+        pages.append({"side": side.name, "log": str(row["log"]), "teams": str(row["teams"]),
+                      "page": f"replays/{page.name}", "shots": replay.shots})
+    return pages
