@@ -95,7 +95,11 @@ def _reliability_plot(cal: dict[str, Any], path: Path) -> Path:
 
 
 def _table(df: pd.DataFrame, caption: str) -> str:
-    return report.html_table(list(df.columns), df.itertuples(index=False, name=None), caption=caption, digits=2)
+    def cell(v: Any) -> Any:
+        return "–" if isinstance(v, float) and math.isnan(v) else v
+
+    rows = [[cell(v) for v in row] for row in df.itertuples(index=False, name=None)]
+    return report.html_table(list(df.columns), rows, caption=caption, digits=2)
 
 
 def write_report(c: Comparison, out: Path) -> list[Path]:
@@ -110,12 +114,17 @@ def write_report(c: Comparison, out: Path) -> list[Path]:
     ]
     summary = c.to_json_dict()
     real, engine = summary["real"], summary["engine"]
+    def num(v: float | None, spec: str) -> str:
+        return "–" if v is None else format(v, spec)
+
     headline = _table(pd.DataFrame([
-        {"": "logs", "real": real["logs"], "engine": engine["logs"]},
-        {"": "open-play shots", "real": real["open_play_shots"], "engine": engine["open_play_shots"]},
-        {"": "goal rate", "real": real["goal_rate"], "engine": engine["goal_rate"]},
-        {"": "share within 15 m", "real": real["share_within_15m"], "engine": engine["share_within_15m"]},
-        {"": "median distance (m)", "real": real["median_distance"], "engine": engine["median_distance"]},
+        {"": "logs", "real": str(real["logs"]), "engine": str(engine["logs"])},
+        {"": "open-play shots", "real": str(real["open_play_shots"]), "engine": str(engine["open_play_shots"])},
+        {"": "goal rate", "real": num(real["goal_rate"], ".2f"), "engine": num(engine["goal_rate"], ".2f")},
+        {"": "share within 15 m", "real": num(real["share_within_15m"], ".0%"),
+         "engine": num(engine["share_within_15m"], ".0%")},
+        {"": "median distance (m)", "real": num(real["median_distance"], ".1f"),
+         "engine": num(engine["median_distance"], ".1f")},
     ]), "Shots (open play: no own goals, set plays or shoot-outs)")
     checks = (_table(pd.DataFrame(c.checks), "Reach-margin bins with >= 10 real shots: is the engine's P(goal) "
                      "inside the real 95% interval?") if c.checks else
