@@ -10,6 +10,8 @@
 //!   whatever the number of workers.
 //! * [`play_experiment`]: the paper's experiment, two teams of one preset
 //!   differing only in their shoot policy, on a paired schedule of seeds.
+//! * [`bench_goalie`]: trainer-driven shots at a preset's goalie, each
+//!   judged against the physics bound of a save.
 //!
 //! Seeds: a match seed gives the world's seed and each team's seed
 //! ([`MatchSeeds::derive`]); a tournament's base seed gives each match's
@@ -19,6 +21,7 @@ mod batch;
 mod config;
 mod error;
 mod experiment;
+mod goalie_bench;
 mod intent;
 mod runner;
 mod stats;
@@ -27,6 +30,7 @@ mod tournament;
 pub use config::{LogOptions, MatchConfig, MatchSeeds};
 pub use error::MatchError;
 pub use intent::{intent_features, planned_velocity};
+pub use goalie_bench::{bench_goalie, BenchOutcome, BenchShot, DistanceSummary, GoalieBenchConfig, GoalieBenchReport};
 pub use experiment::{paired_schedule, play_experiment, ExperimentConfig, ExperimentRow, ScheduledMatch};
 pub use runner::{max_steps, play_match, play_preset_match, MatchObserver, MatchResult, MatchStart, KICK_OFF_DELAY};
 pub use stats::TeamStats;

@@ -209,6 +209,42 @@ impl ReachModel {
         None
     }
 
+    /// The physics bound of a save: the first cycle `t` at which a goalie
+    /// moving as `m` (same frame as the ball) could have the ball within
+    /// its catchable area (stretch included, the far corner of the catch
+    /// rectangle) at a point of `path` (`path[t]` = the ball after `t`
+    /// steps) that is still in front of the goal line `line_x` and for
+    /// which `catchable(point)` holds (the goalie's penalty area). None if
+    /// the ball crosses the line (or the path ends) first.
+    pub fn first_catch_cycle(
+        &self,
+        m: &Mover,
+        path: &[Vec2],
+        line_x: f64,
+        catchable: impl Fn(Vec2) -> bool,
+    ) -> Option<u32> {
+        let reach = self.motion(m.player_type).catch_reach;
+        let from = self.inertia_point(m);
+        let ahead = |b: Vec2| (b.x - line_x) * line_x.signum() < 0.0;
+        for (t, &b) in path.iter().enumerate() {
+            if !ahead(b) {
+                return None;
+            }
+            if !catchable(b) {
+                continue;
+            }
+            let reached = if t == 0 {
+                m.pos.dist(b) <= reach
+            } else {
+                self.can_reach(m, from, b, reach, t)
+            };
+            if reached {
+                return Some(t as u32);
+            }
+        }
+        None
+    }
+
     /// The noise-free path of a ball from `pos` whose next move is `vel`
     /// (a frame's velocity, already decayed once, moves the ball next step):
     /// `out[t]` is the ball after `t` steps. Stops early once the ball has
@@ -239,5 +275,107 @@ impl DistSq for Vec2 {
     #[inline]
     fn dist_sq(self, other: Vec2) -> f64 {
         (self - other).norm_sq()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use goalmine_core::pitch;
+
+    const LINE: f64 = -pitch::HALF_LENGTH;
+
+    fn model() -> (Profile, ReachModel) {
+        let profile = Profile::v19();
+        let model = ReachModel::new(&profile, &[]);
+        (profile, model)
+    }
+
+    fn standing(pos: Vec2, body_deg: f64) -> Mover {
+        Mover {
+            pos,
+            vel: Vec2::ZERO,
+            body: body_deg.to_radians(),
+            player_type: 0,
+            effort: 1.0,
+        }
+    }
+
+    fn path_of(model: &ReachModel, pos: Vec2, vel: Vec2) -> Vec<Vec2> {
+        let mut out = [Vec2::ZERO; MAX_CYCLES + 1];
+        let n = model.ball_path(pos, vel, Vec2::new(60.0, 40.0), &mut out);
+        out[..n].to_vec()
+    }
+
+    #[test]
+    fn a_ball_straight_at_a_standing_goalie_is_saveable() {
+        let (_, model) = model();
+        let goalie = standing(Vec2::new(LINE + 1.0, 0.0), 0.0);
+        // x: -42.5, -45.0, -47.35, -49.56, -51.64 (0.14 m from the goalie), then over the line.
+        let path = path_of(&model, Vec2::new(-42.5, 0.0), Vec2::new(-2.5, 0.0));
+        let t = model
+            .first_catch_cycle(&goalie, &path, LINE, |_| true)
+            .expect("saveable");
+        assert!(
+            t <= 4,
+            "even without a dash the ball passes within reach at cycle 4, got {t}"
+        );
+        assert!(path[t as usize].x > LINE);
+    }
+
+    #[test]
+    fn the_far_corner_from_ten_metres_with_the_goalie_at_the_near_post_is_not() {
+        let (profile, model) = model();
+        let goal = Vec2::new(LINE, 0.0);
+        let ball = goal + Vec2::polar(10.0, (-40.0_f64).to_radians());
+        let far_corner = Vec2::new(LINE, profile.server.goal_half_width() - 0.2);
+        let u = (far_corner - ball) / (far_corner - ball).norm();
+        let v0 = profile.server.ball_accel_max;
+        let path = path_of(&model, ball + u * v0, u * v0 * profile.server.ball_decay);
+        let goalie = standing(
+            Vec2::new(LINE + 0.5, -profile.server.goal_half_width() + 0.5),
+            0.0,
+        );
+        // Independent of the dash table: no player outruns player_speed_max per cycle.
+        let pt = PlayerType::default_of(&profile.server);
+        let reach = model.motion(0).catch_reach;
+        let mut crossed = false;
+        for (t, b) in path.iter().enumerate() {
+            if b.x <= LINE {
+                crossed = true;
+                break;
+            }
+            assert!(
+                goalie.pos.dist(*b) > reach + pt.player_speed_max * t as f64,
+                "cycle {t}: within running reach"
+            );
+        }
+        assert!(crossed, "the shot reaches the line");
+        assert_eq!(
+            model.first_catch_cycle(&goalie, &path, LINE, |_| true),
+            None
+        );
+        // The same shot at a goalie standing on its path is saveable.
+        let on_path = standing(path[3], 0.0);
+        assert!(model
+            .first_catch_cycle(&on_path, &path, LINE, |_| true)
+            .is_some());
+    }
+
+    #[test]
+    fn no_save_behind_the_line_or_outside_the_area() {
+        let (_, model) = model();
+        let goalie = standing(Vec2::new(LINE - 0.5, 0.0), 0.0);
+        let path = [Vec2::new(LINE - 0.2, 0.0), Vec2::new(LINE - 1.0, 0.0)];
+        assert_eq!(
+            model.first_catch_cycle(&goalie, &path, LINE, |_| true),
+            None
+        );
+        let inside = standing(Vec2::new(LINE + 1.0, 0.0), 0.0);
+        let path = path_of(&model, Vec2::new(-42.5, 0.0), Vec2::new(-2.5, 0.0));
+        assert_eq!(
+            model.first_catch_cycle(&inside, &path, LINE, |_| false),
+            None
+        );
     }
 }

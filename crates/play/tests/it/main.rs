@@ -3,6 +3,7 @@
 
 mod common;
 mod full_match;
+mod goalie_bench;
 mod determinism;
 mod stats_vs_log;
 mod soccer;

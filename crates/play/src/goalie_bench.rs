@@ -1,0 +1,435 @@
+//! The goalie benchmark: trainer-driven full-power shots at a preset's
+//! goalie, each judged against the physics bound of a save.
+//!
+//! A shot: the ball rests `distance` m from the goal centre at an angle
+//! within `max_angle_deg` of the goal axis; a shooter of the other side
+//! stands behind it facing a uniformly random point between the posts. The
+//! preset's goalie (its whole team code, acting only through client
+//! commands) takes up its own position for that ball while the trainer
+//! holds the ball still for `settle_cycles`; then the shooter kicks at full
+//! power (the server's kick noise on) and the goalie plays on. Outcome:
+//! goal, caught, punched or cleared (the goalie touched the ball and it
+//! did not go in), or out (wide, without the goalie).
+//!
+//! The bound: from the frame that first shows the kicked ball (the one the
+//! goalie reacts to), could a goalie of the same player type and state
+//! have had the noise-free ball within its catchable area (stretch
+//! included) inside its penalty area before the ball crossed the goal
+//! line, by the team's dash/turn reach model
+//! ([`goalmine_team::reach::ReachModel::first_catch_cycle`])? A shot on
+//! target that passes this test is saveable; efficiency = saveable shots
+//! saved / saveable shots.
+
+use crate::batch::run_batch;
+use crate::error::MatchError;
+use goalmine_core::{
+    pitch, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Profile, Rng, Side, Vec2,
+};
+use goalmine_engine::{run_cycle, trainer, Client, Event, EventSink, Observation, World};
+use goalmine_team::reach::{Mover, ReachModel, MAX_CYCLES};
+use goalmine_team::{Preset, Team};
+
+/// The goalie's side: it defends the goal at x = -52.5.
+fn goalie_id() -> PlayerId {
+    PlayerId::new(Side::Left, 1)
+}
+
+fn shooter_id() -> PlayerId {
+    PlayerId::new(Side::Right, 9)
+}
+/// Longest flight followed after the kick (cycles); a full kick stops after ~45 m.
+const FLIGHT_CYCLES: u32 = 80;
+
+/// What the benchmark runs.
+#[derive(Debug, Clone)]
+pub struct GoalieBenchConfig {
+    pub profile: Profile,
+    /// Distances of the ball from the goal centre (m).
+    pub distances: Vec<f64>,
+    /// Shots per distance.
+    pub shots: usize,
+    pub seed: u64,
+    /// Largest angle of the ball off the goal axis (deg), drawn uniformly in +-this.
+    pub max_angle_deg: f64,
+    /// Cycles the goalie positions itself while the trainer holds the ball.
+    pub settle_cycles: u32,
+    pub workers: usize,
+}
+
+impl GoalieBenchConfig {
+    /// The defaults: +-50 deg, 30 settling cycles.
+    pub fn new(
+        profile: Profile,
+        distances: Vec<f64>,
+        shots: usize,
+        seed: u64,
+        workers: usize,
+    ) -> Self {
+        GoalieBenchConfig {
+            profile,
+            distances,
+            shots,
+            seed,
+            max_angle_deg: 50.0,
+            settle_cycles: 30,
+            workers,
+        }
+    }
+}
+
+/// How a shot ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BenchOutcome {
+    Goal,
+    Caught,
+    /// The goalie touched the ball (a punch, a kick, its body) and it did not go in.
+    Cleared,
+    /// Wide of the goal, or stopped, without the goalie.
+    Out,
+}
+
+impl BenchOutcome {
+    pub fn name(self) -> &'static str {
+        match self {
+            BenchOutcome::Goal => "goal",
+            BenchOutcome::Caught => "caught",
+            BenchOutcome::Cleared => "cleared",
+            BenchOutcome::Out => "out",
+        }
+    }
+
+    pub fn saved(self) -> bool {
+        matches!(self, BenchOutcome::Caught | BenchOutcome::Cleared)
+    }
+}
+
+/// One shot of the benchmark (global coordinates, the goal at x = -52.5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchShot {
+    pub distance: f64,
+    /// Angle of the ball off the goal axis (deg, + = positive y).
+    pub angle_deg: f64,
+    pub ball: Vec2,
+    /// The aimed point on the goal line (y).
+    pub target_y: f64,
+    /// The goalie when the kick is made (after settling).
+    pub goalie: Vec2,
+    /// Where the noise-free kicked ball crosses the goal line (y), NaN if it never does.
+    pub cross_y: f64,
+    /// Cycles from the first frame of the kicked ball until it crosses the line.
+    pub ball_cycles: Option<u32>,
+    pub on_target: bool,
+    /// The bound: the first cycle a goalie could have had the ball within its catch reach.
+    pub catch_cycle: Option<u32>,
+    pub outcome: BenchOutcome,
+}
+
+impl BenchShot {
+    /// On target and within the bound.
+    pub fn saveable(&self) -> bool {
+        self.on_target && self.catch_cycle.is_some()
+    }
+}
+
+/// The figures of one distance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DistanceSummary {
+    pub distance: f64,
+    pub shots: usize,
+    pub on_target: usize,
+    pub saveable: usize,
+    /// Shots the goalie caught or cleared (saveable or not).
+    pub saved: usize,
+    /// Saveable shots it saved.
+    pub saved_saveable: usize,
+    pub goals: usize,
+    pub caught: usize,
+    pub cleared: usize,
+    pub out: usize,
+    /// saved_saveable / saveable (NaN without a saveable shot).
+    pub efficiency: f64,
+}
+
+impl DistanceSummary {
+    fn of(distance: f64, shots: &[&BenchShot]) -> Self {
+        let count = |f: &dyn Fn(&BenchShot) -> bool| shots.iter().filter(|s| f(s)).count();
+        let saveable = count(&|s| s.saveable());
+        let saved_saveable = count(&|s| s.saveable() && s.outcome.saved());
+        DistanceSummary {
+            distance,
+            shots: shots.len(),
+            on_target: count(&|s| s.on_target),
+            saveable,
+            saved: count(&|s| s.outcome.saved()),
+            saved_saveable,
+            goals: count(&|s| s.outcome == BenchOutcome::Goal),
+            caught: count(&|s| s.outcome == BenchOutcome::Caught),
+            cleared: count(&|s| s.outcome == BenchOutcome::Cleared),
+            out: count(&|s| s.outcome == BenchOutcome::Out),
+            efficiency: if saveable > 0 {
+                saved_saveable as f64 / saveable as f64
+            } else {
+                f64::NAN
+            },
+        }
+    }
+}
+
+/// Every shot and the per-distance figures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalieBenchReport {
+    pub preset: String,
+    pub profile: String,
+    pub shots: Vec<BenchShot>,
+    pub rows: Vec<DistanceSummary>,
+}
+
+/// Runs the benchmark for `preset`'s goalie; `progress(done, total)` after
+/// each shot (false cancels). Same seed, same report, whatever the workers.
+pub fn bench_goalie(
+    preset: &Preset,
+    config: &GoalieBenchConfig,
+    progress: &(dyn Fn(usize, usize) -> bool + Sync),
+) -> Result<GoalieBenchReport, MatchError> {
+    if config.shots == 0 {
+        return Err(MatchError::Zero { what: "shots" });
+    }
+    let mut profile = config.profile.clone();
+    profile.server.half_time = -1;
+    profile.server.use_offside = false;
+    profile.validate()?;
+    let total = config.shots * config.distances.len();
+    let shots = run_batch(total, config.workers.max(1), progress, |k| {
+        let distance = config.distances[k / config.shots];
+        one_shot(preset, &profile, config, distance, k as u64)
+    })?;
+    let rows = config
+        .distances
+        .iter()
+        .map(|&d| {
+            DistanceSummary::of(
+                d,
+                &shots.iter().filter(|s| s.distance == d).collect::<Vec<_>>(),
+            )
+        })
+        .collect();
+    Ok(GoalieBenchReport {
+        preset: preset.name.clone(),
+        profile: config.profile.name.clone(),
+        shots,
+        rows,
+    })
+}
+
+/// A team's player as an engine client.
+struct TeamClient(Team);
+
+impl Client for TeamClient {
+    fn act(&mut self, obs: &Observation<'_>) -> ClientCommand {
+        self.0.act(obs)
+    }
+}
+
+/// The shooter: one full kick straight ahead when told, nothing otherwise.
+struct Shooter {
+    kick: bool,
+}
+
+impl Client for Shooter {
+    fn act(&mut self, _obs: &Observation<'_>) -> ClientCommand {
+        if std::mem::take(&mut self.kick) {
+            ClientCommand::body(BodyCommand::Kick {
+                power: 100.0,
+                dir: 0.0,
+            })
+        } else {
+            ClientCommand::NONE
+        }
+    }
+}
+
+/// What the goalie did to the ball.
+#[derive(Default)]
+struct GoalieTouches {
+    caught: bool,
+    touched: bool,
+}
+
+impl EventSink for GoalieTouches {
+    fn event(&mut self, _time: u32, _stoppage: u32, event: &Event) {
+        match *event {
+            Event::Catch {
+                player,
+                success,
+                punched,
+            } if player == goalie_id() => {
+                self.caught |= success;
+                self.touched |= success || punched;
+            }
+            Event::Kick { player, .. } | Event::BallCollision { player }
+                if player == goalie_id() =>
+            {
+                self.touched = true
+            }
+            Event::Tackle {
+                player,
+                success: true,
+                ..
+            } if player == goalie_id() => self.touched = true,
+            _ => {}
+        }
+    }
+}
+
+fn one_shot(
+    preset: &Preset,
+    profile: &Profile,
+    config: &GoalieBenchConfig,
+    distance: f64,
+    k: u64,
+) -> Result<BenchShot, MatchError> {
+    let shot_seed =
+        config.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ k.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    let mut rng = Rng::new(shot_seed);
+    let sp = &profile.server;
+    let hw = sp.goal_half_width();
+    let angle = (2.0 * rng.unit() - 1.0) * config.max_angle_deg;
+    let target_y = (2.0 * rng.unit() - 1.0) * (hw - sp.ball_size);
+    let goal = Vec2::new(-pitch::HALF_LENGTH, 0.0);
+    let ball = goal + Vec2::polar(distance, angle.to_radians());
+    let target = Vec2::new(-pitch::HALF_LENGTH, target_y);
+
+    let mut world = World::new(profile.clone(), rng.next_u64())?;
+    world.connect(goalie_id(), true);
+    world.connect(shooter_id(), false);
+    let aim = (target - ball) / (target - ball).norm();
+    let touch =
+        world.player_types[world.player(shooter_id()).player_type].player_size + sp.ball_size;
+    let shooter_at = ball - aim * touch;
+    let hold = |w: &mut World| {
+        trainer::place_ball(w, ball, Vec2::ZERO);
+        trainer::place_player(
+            w,
+            shooter_id(),
+            shooter_at,
+            Vec2::ZERO,
+            aim.angle().to_degrees(),
+        );
+    };
+    hold(&mut world);
+    let facing = (ball - goal).angle().to_degrees();
+    trainer::place_player(
+        &mut world,
+        goalie_id(),
+        goal + Vec2::new(1.0, 0.0),
+        Vec2::ZERO,
+        facing,
+    );
+    trainer::change_mode(&mut world, PlayMode::PlayOn, &mut ());
+
+    let mut goalie = TeamClient(Team::new(Side::Left, preset, rng.next_u64()));
+    let mut shooter = Shooter { kick: false };
+    let mut frame = Frame::empty();
+    let mut touches = GoalieTouches::default();
+    for _ in 0..config.settle_cycles {
+        cycle(
+            &mut world,
+            &mut frame,
+            &mut goalie,
+            &mut shooter,
+            &mut touches,
+        );
+        if world.play_mode != PlayMode::PlayOn {
+            trainer::change_mode(&mut world, PlayMode::PlayOn, &mut ());
+        }
+        hold(&mut world);
+    }
+    let goalie_at = world.player(goalie_id()).pos;
+    touches = GoalieTouches::default();
+    shooter.kick = true;
+    cycle(
+        &mut world,
+        &mut frame,
+        &mut goalie,
+        &mut shooter,
+        &mut touches,
+    );
+
+    // The bound, from the frame the goalie reacts to.
+    let kicked = world.to_frame();
+    let model = ReachModel::new(profile, &world.player_types);
+    let mut path = [Vec2::ZERO; MAX_CYCLES + 1];
+    let bounds = Vec2::new(pitch::HALF_LENGTH + 5.0, pitch::HALF_WIDTH + 5.0);
+    let n = model.ball_path(kicked.ball.pos, kicked.ball.vel, bounds, &mut path);
+    let path = &path[..n];
+    let crossing = path
+        .windows(2)
+        .enumerate()
+        .find(|(_, w)| w[1].x < -pitch::HALF_LENGTH && w[0].x >= -pitch::HALF_LENGTH);
+    let (cross_y, ball_cycles) = match crossing {
+        Some((t, w)) => {
+            let s = (w[0].x + pitch::HALF_LENGTH) / (w[0].x - w[1].x);
+            (w[0].y + (w[1].y - w[0].y) * s, Some(t as u32 + 1))
+        }
+        None => (f64::NAN, None),
+    };
+    let on_target = cross_y.abs() < hw;
+    let mover = Mover::from_state(kicked.player(goalie_id()));
+    let catch_cycle = model.first_catch_cycle(&mover, path, -pitch::HALF_LENGTH, |b| {
+        pitch::in_penalty_area(b, -1.0, 0.0)
+    });
+
+    let mut outcome = None;
+    for _ in 0..FLIGHT_CYCLES {
+        if world.play_mode.is_goal() {
+            outcome = Some(BenchOutcome::Goal);
+            break;
+        }
+        if touches.caught {
+            outcome = Some(BenchOutcome::Caught);
+            break;
+        }
+        if world.play_mode != PlayMode::PlayOn || world.ball.vel.norm() < 0.05 {
+            break;
+        }
+        cycle(
+            &mut world,
+            &mut frame,
+            &mut goalie,
+            &mut shooter,
+            &mut touches,
+        );
+    }
+    let outcome = outcome.unwrap_or(if touches.caught {
+        BenchOutcome::Caught
+    } else if touches.touched {
+        BenchOutcome::Cleared
+    } else {
+        BenchOutcome::Out
+    });
+    Ok(BenchShot {
+        distance,
+        angle_deg: angle,
+        ball,
+        target_y,
+        goalie: goalie_at,
+        cross_y,
+        ball_cycles,
+        on_target,
+        catch_cycle,
+        outcome,
+    })
+}
+
+fn cycle(
+    world: &mut World,
+    frame: &mut Frame,
+    goalie: &mut TeamClient,
+    shooter: &mut Shooter,
+    sink: &mut GoalieTouches,
+) {
+    let mut clients: [Option<&mut dyn Client>; 22] = std::array::from_fn(|_| None);
+    clients[goalie_id().index()] = Some(goalie);
+    clients[shooter_id().index()] = Some(shooter);
+    run_cycle(world, frame, &mut clients, sink);
+}
