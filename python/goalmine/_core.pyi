@@ -4,7 +4,7 @@ from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
 __all__ = ["__version__", "build_profile", "profile_names", "server_params", "kick_noise", "read_rcg", "read_rcl", "log_info",
-           "presets", "play_match", "play_tournament", "play_tournament_shots",
+           "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment"]
 
@@ -189,3 +189,35 @@ def play_experiment(
     progress: Callable[[int, int], object] | None = None,
     cycles: int | None = None,
 ) -> list[_ExperimentRowDict]: ...
+
+class _GoalieBenchRowDict(TypedDict):
+    distance: float
+    shots: int
+    on_target: int
+    saveable: int
+    saved: int
+    saved_saveable: int
+    saveable_wide: int
+    goals: int
+    caught: int
+    cleared: int
+    out: int
+    efficiency: float
+
+class _GoalieBenchDict(TypedDict):
+    preset: str
+    profile: str
+    rows: list[_GoalieBenchRowDict]
+    shots: dict[str, list[Any]]
+
+def bench_goalie(
+    preset: str,
+    distances: list[float],
+    shots: int,
+    seed: int,
+    workers: int,
+    profile: str = "v19",
+    max_angle_deg: float = 50.0,
+    settle_cycles: int = 30,
+    progress: Callable[[int, int], object] | None = None,
+) -> _GoalieBenchDict: ...

@@ -10,14 +10,15 @@ from typing import Annotated, TypeVar, cast
 
 import typer
 from rich.console import Console
-from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn,
-                           TimeRemainingColumn)
+from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TaskID, TextColumn,
+                           TimeElapsedColumn, TimeRemainingColumn)
 from rich.table import Table
 
 from goalmine import _core
 from goalmine.errors import GoalmineError
 from goalmine import logs
 from goalmine import play
+from goalmine.bench import DEFAULT_BENCH_DISTANCES, bench_goalie, plot_goalie_bench
 from goalmine.physics import DEFAULT_DISTANCES, KickSource, kick_noise, plot_kick_noise
 from goalmine import analysis as analysis_mod
 from goalmine import data
@@ -26,6 +27,8 @@ app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D."
                   add_completion=False, pretty_exceptions_enable=False)
 physics = typer.Typer(help="Physics reports from goalmine's rcssserver-faithful engine.", no_args_is_help=True)
 app.add_typer(physics, name="physics")
+bench_app = typer.Typer(help="Benchmarks of the engine's teams against physical bounds.", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
 log_app = typer.Typer(help="Read rcssserver logs (.rcg any version, .rcl; gzip or not).", no_args_is_help=True)
 app.add_typer(log_app, name="log")
 
@@ -93,6 +96,58 @@ def kick_noise_cmd(
         out.print(table)
         out.print(f"refit: sigma(d) = -{report.fit_a:.4f} ln(1 - d/{report.d_max:.2f})   (Kok: A = 1.88, D_max = 45)",
                   highlight=False)
+    if plot is not None:
+        err.print(f"wrote {plot}", highlight=False)
+
+
+@bench_app.command("goalie")
+def bench_goalie_cmd(
+    preset: Annotated[str, typer.Option(help="Comma-separated presets whose goalie faces the shots.")] = "mid",
+    profile: Annotated[str, typer.Option(help=f"Parameter profile: {', '.join(_core.profile_names())}.")] = "v19",
+    distances: Annotated[str, typer.Option(help="Comma-separated ball distances to the goal centre (m).")] =
+        ",".join(f"{d:g}" for d in DEFAULT_BENCH_DISTANCES),
+    shots: Annotated[int, typer.Option(min=1, help="Shots per distance.")] = 200,
+    seed: Annotated[int, typer.Option(min=0, help="Seed of the shots (same seed, same report).")] = 0,
+    workers: Annotated[int | None, typer.Option(min=1, help="Shots run at once (default: every core).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON (one object per preset) instead of tables.")] = False,
+    plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of efficiency by distance to this file.")] = None,
+) -> None:
+    """Full-power shots at a preset's goalie: goals, saves and efficiency against the physics bound of a save."""
+    names = [p.strip() for p in preset.split(",") if p.strip()]
+    try:
+        ds = [float(d) for d in distances.split(",") if d.strip()]
+    except ValueError:
+        raise typer.BadParameter(f"expected comma-separated numbers, got {distances!r}", param_hint="--distances")
+    n_workers = play.default_workers() if workers is None else workers
+    reports = []
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=err, transient=not err.is_terminal,
+                  disable=not err.is_terminal) as progress:
+        for name in names:
+            task = progress.add_task(f"{name}: {shots * len(ds)} shots", total=shots * len(ds))
+
+            def advance(done: int, _total: int, task: TaskID = task) -> None:
+                progress.update(task, completed=done)
+
+            reports.append(_run(lambda: bench_goalie(name, distances=ds, shots=shots, seed=seed, profile=profile,
+                                                     workers=n_workers, progress=advance)))
+    if plot is not None:
+        plot_goalie_bench(reports, plot)
+    for report in reports:
+        if as_json:
+            typer.echo(json.dumps(report.to_dict()))
+            continue
+        place = report.goalie_depth().set_index("distance")
+        t = Table(title=f"goalie of {report.preset} ({report.profile}), seed {seed}")
+        for col in ("d (m)", "shots", "on target", "saveable", "saved", "goals", "caught", "cleared", "out",
+                    "efficiency", "goalie depth / |y| (m)"):
+            t.add_column(col, justify="right")
+        for r in report.rows.itertuples(index=False):
+            where = place.loc[r.distance]
+            t.add_row(f"{r.distance:g}", str(r.shots), str(r.on_target), str(r.saveable), str(r.saved), str(r.goals),
+                      str(r.caught), str(r.cleared), str(r.out), f"{r.efficiency:.3f}",
+                      f"{where.depth:.1f} / {where.abs_y:.1f}")
+        out.print(t)
     if plot is not None:
         err.print(f"wrote {plot}", highlight=False)
 

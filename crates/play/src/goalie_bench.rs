@@ -18,7 +18,8 @@
 //! line, by the team's dash/turn reach model
 //! ([`goalmine_team::reach::ReachModel::first_catch_cycle`])? A shot on
 //! target that passes this test is saveable; efficiency = saveable shots
-//! saved / saveable shots.
+//! saved / saveable shots that needed a save (not those the noisy ball
+//! sent wide untouched).
 
 use crate::batch::run_batch;
 use crate::error::MatchError;
@@ -142,11 +143,14 @@ pub struct DistanceSummary {
     pub saved: usize,
     /// Saveable shots it saved.
     pub saved_saveable: usize,
+    /// Saveable shots that went wide untouched (the noisy ball missed; no save was needed).
+    pub saveable_wide: usize,
     pub goals: usize,
     pub caught: usize,
     pub cleared: usize,
     pub out: usize,
-    /// saved_saveable / saveable (NaN without a saveable shot).
+    /// saved_saveable / (saveable - saveable_wide): the share of the saveable
+    /// shots that needed a save which the goalie saved (NaN without one).
     pub efficiency: f64,
 }
 
@@ -155,6 +159,8 @@ impl DistanceSummary {
         let count = |f: &dyn Fn(&BenchShot) -> bool| shots.iter().filter(|s| f(s)).count();
         let saveable = count(&|s| s.saveable());
         let saved_saveable = count(&|s| s.saveable() && s.outcome.saved());
+        let saveable_wide = count(&|s| s.saveable() && s.outcome == BenchOutcome::Out);
+        let needed = saveable - saveable_wide;
         DistanceSummary {
             distance,
             shots: shots.len(),
@@ -162,15 +168,12 @@ impl DistanceSummary {
             saveable,
             saved: count(&|s| s.outcome.saved()),
             saved_saveable,
+            saveable_wide,
             goals: count(&|s| s.outcome == BenchOutcome::Goal),
             caught: count(&|s| s.outcome == BenchOutcome::Caught),
             cleared: count(&|s| s.outcome == BenchOutcome::Cleared),
             out: count(&|s| s.outcome == BenchOutcome::Out),
-            efficiency: if saveable > 0 {
-                saved_saveable as f64 / saveable as f64
-            } else {
-                f64::NAN
-            },
+            efficiency: if needed > 0 { saved_saveable as f64 / needed as f64 } else { f64::NAN },
         }
     }
 }

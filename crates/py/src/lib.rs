@@ -75,6 +75,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(play::play_match, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament_shots, m)?)?;
+    m.add_function(wrap_pyfunction!(play::bench_goalie, m)?)?;
     m.add_function(wrap_pyfunction!(mining::extract_files, m)?)?;
     m.add_function(wrap_pyfunction!(mining::feature_names, m)?)?;
     m.add_function(wrap_pyfunction!(mining::paper_feature_names, m)?)?;

@@ -6,7 +6,7 @@ use crate::detach;
 use crate::error::Error;
 use goalmine_core::Profile;
 use goalmine_play::{
-    play_preset_match, play_tournament as run_tournament, LogOptions, MatchConfig, MatchError, MatchRecord, MatchResult, Preset,
+    bench_goalie as bench_goalie_run, play_preset_match, play_tournament as run_tournament, GoalieBenchConfig, LogOptions, MatchConfig, MatchError, MatchRecord, MatchResult, Preset,
     TeamStats, TournamentConfig,
 };
 use pyo3::prelude::*;
@@ -284,5 +284,69 @@ pub fn play_tournament_shots<'py>(
     d.set_item("shots", shot_table_dict(py, &shots)?)?;
     d.set_item("blocked", shot_table_dict(py, &blocked)?)?;
     d.set_item("live", live)?;
+    Ok(d)
+}
+
+/// The goalie benchmark of `preset` (see `goalmine_play::bench_goalie`):
+/// `{"preset", "profile", "rows": [per distance], "shots": {column: list}}`.
+/// `progress(done, total)` is called after each shot.
+#[pyfunction]
+#[pyo3(signature = (preset, distances, shots, seed, workers, profile = "v19", max_angle_deg = 50.0, settle_cycles = 30, progress = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn bench_goalie<'py>(
+    py: Python<'py>,
+    preset: &str,
+    distances: Vec<f64>,
+    shots: usize,
+    seed: u64,
+    workers: usize,
+    profile: &str,
+    max_angle_deg: f64,
+    settle_cycles: u32,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let team = self::preset("preset", preset)?;
+    let mut cfg = GoalieBenchConfig::new(self::profile(profile, None)?, distances, shots, seed, workers);
+    cfg.max_angle_deg = max_angle_deg;
+    cfg.settle_cycles = settle_cycles;
+    let report = crate::detach::run_with_progress(py, progress.as_ref(), |report| bench_goalie_run(&team, &cfg, report))?;
+    let d = PyDict::new(py);
+    d.set_item("preset", &report.preset)?;
+    d.set_item("profile", &report.profile)?;
+    let rows = PyList::empty(py);
+    for r in &report.rows {
+        let row = PyDict::new(py);
+        row.set_item("distance", r.distance)?;
+        row.set_item("shots", r.shots)?;
+        row.set_item("on_target", r.on_target)?;
+        row.set_item("saveable", r.saveable)?;
+        row.set_item("saved", r.saved)?;
+        row.set_item("saved_saveable", r.saved_saveable)?;
+        row.set_item("saveable_wide", r.saveable_wide)?;
+        row.set_item("goals", r.goals)?;
+        row.set_item("caught", r.caught)?;
+        row.set_item("cleared", r.cleared)?;
+        row.set_item("out", r.out)?;
+        row.set_item("efficiency", r.efficiency)?;
+        rows.append(row)?;
+    }
+    d.set_item("rows", rows)?;
+    let s = &report.shots;
+    let cols = PyDict::new(py);
+    cols.set_item("distance", s.iter().map(|x| x.distance).collect::<Vec<_>>())?;
+    cols.set_item("angle_deg", s.iter().map(|x| x.angle_deg).collect::<Vec<_>>())?;
+    cols.set_item("ball_x", s.iter().map(|x| x.ball.x).collect::<Vec<_>>())?;
+    cols.set_item("ball_y", s.iter().map(|x| x.ball.y).collect::<Vec<_>>())?;
+    cols.set_item("target_y", s.iter().map(|x| x.target_y).collect::<Vec<_>>())?;
+    cols.set_item("goalie_x", s.iter().map(|x| x.goalie.x).collect::<Vec<_>>())?;
+    cols.set_item("goalie_y", s.iter().map(|x| x.goalie.y).collect::<Vec<_>>())?;
+    cols.set_item("goalie_depth", s.iter().map(|x| x.goalie.x + goalmine_core::pitch::HALF_LENGTH).collect::<Vec<_>>())?;
+    cols.set_item("cross_y", s.iter().map(|x| x.cross_y).collect::<Vec<_>>())?;
+    cols.set_item("ball_cycles", s.iter().map(|x| x.ball_cycles).collect::<Vec<_>>())?;
+    cols.set_item("on_target", s.iter().map(|x| x.on_target).collect::<Vec<_>>())?;
+    cols.set_item("catch_cycle", s.iter().map(|x| x.catch_cycle).collect::<Vec<_>>())?;
+    cols.set_item("saveable", s.iter().map(|x| x.saveable()).collect::<Vec<_>>())?;
+    cols.set_item("outcome", s.iter().map(|x| x.outcome.name()).collect::<Vec<_>>())?;
+    d.set_item("shots", cols)?;
     Ok(d)
 }

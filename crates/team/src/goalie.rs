@@ -1,40 +1,93 @@
-//! The goalie: on the bisector of the angle the ball sees the goal under,
-//! at a depth that grows with the ball's distance; intercepts shots; catches
-//! a catchable ball inside its penalty area (never a back pass); clears or
-//! passes when it may not catch; distributes after a catch with its moves.
+//! The goalie: stands where a full-power shot from the ball leaves the
+//! least of the goal uncovered (both posts reachable in time, by the
+//! dash/turn reach model), intercepts a shot at the earliest point of its
+//! path it can reach with its catch area, catches with the catch rectangle
+//! turned so that the ball sits at its side (the surest part), comes out
+//! for a loose ball it reaches before any attacker, never catches a back
+//! pass, clears or passes when it may not catch, and distributes after a
+//! catch with its moves. `goalie_skill` degrades this best: a lower skill
+//! catches only nearer the body, dashes less hard and stands less well.
 
 use crate::field::PassRules;
-use crate::reach::MAX_CYCLES;
+use crate::reach::{Mover, ReachModel, MAX_CYCLES};
 use crate::team::Team;
-use goalmine_core::{normalize_angle, pitch, BodyCommand, Vec2};
+use goalmine_core::{normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
 use goalmine_engine::Observation;
 
 const OWN_GOAL: Vec2 = Vec2::new(-pitch::HALF_LENGTH, 0.0);
+/// Depths (m off the goal line) the goalie weighs for its guard point.
+const GUARD_DEPTHS: [f64; 6] = [0.8, 1.3, 1.8, 2.4, 3.0, 4.0];
+/// Points this far (m) behind the goal centre whose line to the ball sets
+/// the guard point's lateral place (0: the goal centre; far: the ball's y).
+const GUARD_BACKS: [f64; 6] = [0.0, 2.0, 4.0, 7.0, 12.0, 30.0];
+/// Where the goalie stands when every place covers the whole goal: near
+/// its line on the line to a point 7 m behind the goal (the real goalies'
+/// habit: ~1.5 m deep, guarding the near post).
+const PREFERRED_DEPTH: f64 = 1.5;
+const PREFERRED_BACK: f64 = 7.0;
+/// Slack (cycles) beyond which a covered target counts no more.
+const GUARD_SLACK_CAP: i32 = 2;
+/// From this `goalie_skill` on the goalie reacts to a kick at once.
+const ALERT_SKILL: f64 = 0.6;
+/// Beyond this distance of the ball to the goal (m) no shot is weighed.
+const GUARD_RANGE: f64 = 40.0;
+
+/// A guard point and the body direction (rad) to wait in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Guard {
+    pub ball: Vec2,
+    pub point: Vec2,
+    pub body: f64,
+    pub slack: i32,
+}
 
 impl Team {
     pub(crate) fn goalie_play_on(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
+        let lagging = self.sit.seen_ball != self.sit.ball || self.sit.seen_ball_vel != self.sit.ball_vel;
+        if lagging && self.goalie_alert() {
+            // An alert goalie watches the ball: it reacts in the cycle it sees
+            // a kick, whatever the team's reaction delay.
+            let team_view = self.sit.clone();
+            self.sit.seen_ball = self.sit.ball;
+            self.sit.seen_ball_vel = self.sit.ball_vel;
+            let model = self.model.take()?;
+            self.sit.analyse(&model);
+            self.model = Some(model);
+            let cmd = self.goalie_decide(obs, k);
+            self.sit = team_view;
+            return cmd;
+        }
+        self.goalie_decide(obs, k)
+    }
+
+    /// Whether the goalie is alert: it reacts to a kick in the cycle it sees it.
+    pub(crate) fn goalie_alert(&self) -> bool {
+        self.skill.goalie_skill >= ALERT_SKILL
+    }
+
+    fn goalie_decide(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         let sp = &obs.profile.server;
         let motion = self.model.as_ref()?.motion(self.sit.pl[k].player_type);
-        let (ka, sure, longest) = (motion.kickable_area, motion.catch_sure_length, motion.catch_max_length);
+        let (ka, reach) = (motion.kickable_area, motion.catch_reach);
         let me = self.sit.pl[k];
         let ball = self.sit.ball;
-        let dist = me.pos.dist(ball);
         let skill = self.skill.goalie_skill.clamp(0.0, 1.0);
         let in_area = pitch::in_penalty_area(ball, -1.0, -0.3);
         let ban = sp.catch_ban_cycle.max(0) as u64;
         let ban_ok = self.mem.catch_attempt.is_none_or(|c| self.mem.cycle > c + ban);
         let may_catch = in_area && !self.mem.back_pass_risk;
         let shot = self.shot_on_goal(obs);
-        let reach_len = if shot { longest * (0.8 + 0.15 * skill) } else { sure * (0.55 + 0.45 * skill) };
-        if may_catch && ban_ok && dist <= reach_len.max(0.45) {
-            let dir = normalize_angle((ball - me.pos).angle() - me.body).to_degrees();
-            if dir >= sp.min_catch_angle && dir <= sp.max_catch_angle {
-                self.mem.catch_attempt = Some(self.mem.cycle);
-                self.stats.catch_attempts += 1;
-                return Some(BodyCommand::Catch { dir });
-            }
-            if !self.sit.mate_kickable[k] {
-                return self.face(k, ball, 10.0);
+        if may_catch && ban_ok {
+            // A shot is caught with any fair chance; a loose ball only surely.
+            let min_chance = if shot { 0.75 - 0.45 * skill } else { 0.95 };
+            let stretch = motion.catch_max_length / sp.catchable_area_l;
+            if let Some((dir, chance)) = best_catch(sp, stretch, me.pos, me.body, ball, skill) {
+                let passing = ball.dist(me.pos + me.vel * motion.decay) > reach && shot;
+                if chance >= min_chance || (passing && chance > 0.0) {
+                    self.mem.catch_attempt = Some(self.mem.cycle);
+                    self.stats.catch_attempts += 1;
+                    return Some(BodyCommand::Catch { dir });
+                }
             }
         }
         if self.sit.mate_kickable[k] && !self.barred(k) {
@@ -43,30 +96,92 @@ impl Team {
             }
             return self.goalie_kick(obs, k);
         }
-        if shot || self.sit.goalie_t <= self.sit.our_t {
-            let radius = if may_catch { reach_len.max(ka) * 0.9 } else { ka * 0.9 };
-            if let Some(point) = self.goalie_meeting_point(k, radius) {
+        let loose = !self.sit.opp_can_kick && self.sit.goalie_t < self.sit.opp_t;
+        if shot || self.sit.goalie_t <= self.sit.our_t || loose {
+            let radius = if may_catch { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
+            if let Some(point) = self.goalie_meeting_point(k, radius, shot) {
                 let power = self.dash_power(obs, k, 100.0 * (0.6 + 0.4 * skill), true);
-                return self.go_to(obs, k, point, power, 0.3).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
+                return self.goalie_run(obs, k, point, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
             }
         }
         self.goalie_position(obs, k)
     }
 
-    /// The first point of the seen ball path inside the penalty area that
-    /// the goalie reaches in time.
-    fn goalie_meeting_point(&self, k: usize, radius: f64) -> Option<Vec2> {
+    /// The earliest point of the seen ball path inside the penalty area
+    /// that the goalie has within `radius` in time.
+    /// Against a shot it prefers the first point it reaches with a cycle to
+    /// spare (the model is exact only for a perfect run), if there is one.
+    fn goalie_meeting_point(&self, k: usize, radius: f64, shot: bool) -> Option<Vec2> {
         let model = self.model.as_ref()?;
         let m = self.sit.pl[k].mover();
         let from = model.inertia_point(&m);
         let path = &self.sit.path[..self.sit.path_len];
+        // Against a shot: of the points it reaches in time, one with cycles
+        // to spare (up to two) first, then one straight ahead (no turn),
+        // then the nearest (step into the path and wait rather than chase
+        // ever earlier points out of the goal).
+        let mut best: Option<(i32, f64, Vec2)> = None;
+        let me = self.sit.pl[k];
         for (t, &b) in path.iter().enumerate().skip(1).take(MAX_CYCLES) {
-            if pitch::in_penalty_area(b, -1.0, -0.5) && model.can_reach(&m, from, b, radius, t) {
+            if !pitch::in_penalty_area(b, -1.0, -0.5) {
+                continue;
+            }
+            if !model.can_reach(&m, from, b, radius, t) {
+                continue;
+            }
+            if !shot {
                 return Some(b);
             }
+            let to = b - (me.pos + me.vel);
+            let straight = to.norm() <= radius || normalize_angle(to.angle() - me.body).abs() <= (radius * 0.8 / to.norm()).min(1.0).asin();
+            let spare = (1..=2).take_while(|&s| t > s && model.can_reach(&m, from, b, radius, t - s)).count() as i32;
+            let score = 2 * spare + straight as i32;
+            let dist = me.pos.dist(b);
+            if best.is_none_or(|(s, d, _)| score > s || (score == s && dist < d)) {
+                best = Some((score, dist, b));
+            }
+        }
+        if let Some((_, _, b)) = best {
+            return Some(b);
         }
         // Not in time anywhere: throw itself at the point where the ball crosses the line.
         path.iter().copied().find(|b| b.x < -pitch::HALF_LENGTH + 1.0)
+    }
+
+    /// One step of a run to have `point` within `radius`: dash if the body
+    /// already points so that a straight run passes within the radius (no
+    /// turn wasted), a back dash for a point close behind, else turn.
+    /// None when the point is within half the radius already. (Oblique
+    /// dashes measured worse: the body ends up turned away from the ball,
+    /// outside the catch angles.)
+    fn goalie_run(&self, obs: &Observation<'_>, k: usize, point: Vec2, power: f64, radius: f64) -> Option<BodyCommand> {
+        let me = self.sit.pl[k];
+        let to = point - (me.pos + me.vel);
+        let dist = to.norm();
+        if dist <= radius * 0.5 {
+            return None;
+        }
+        let diff = normalize_angle(to.angle() - me.body);
+        // As tolerant as the reach model (it never demands better than ~12 deg).
+        let allowed = (radius * 0.8 / dist).min(1.0).asin().max(0.21);
+        if diff.abs() <= allowed {
+            // Not past the point: a dash that would carry it farther from
+            // the point than drifting overshoots; stop there instead.
+            let pt = self.ptype(obs, k);
+            let sp = &obs.profile.server;
+            let accel = (power * pt.dash_power_rate * me.effort).min(sp.player_accel_max);
+            let dashed = me.pos + me.vel + Vec2::polar(accel, me.body);
+            if dashed.dist(point) >= dist && dist <= radius {
+                return None;
+            }
+            return Some(BodyCommand::Dash { power, dir: 0.0 });
+        }
+        if std::f64::consts::PI - diff.abs() <= allowed && dist < 3.0 {
+            // v13+ dashes backwards by direction, the old server by negative power.
+            let back = if obs.profile.rules.dash_with_direction { BodyCommand::Dash { power, dir: 180.0 } } else { BodyCommand::Dash { power: -power, dir: 0.0 } };
+            return Some(back);
+        }
+        Some(BodyCommand::Turn { moment: diff.to_degrees() })
     }
 
     /// Whether the seen ball is on its way into our goal.
@@ -87,27 +202,35 @@ impl Team {
         false
     }
 
-    /// On the bisector of the angle post-ball-post, `depth` out of the goal.
-    pub(crate) fn goalie_position(&self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
-        let hw = obs.profile.server.goal_half_width();
-        let b = self.sit.seen_ball;
-        let d = b.dist(OWN_GOAL);
-        let depth = (d * 0.15).clamp(1.0, 4.5);
-        let gx = -pitch::HALF_LENGTH + depth;
-        let target = if b.x <= gx + 0.5 {
-            Vec2::new(-pitch::HALF_LENGTH + 0.8, b.y.clamp(-hw + 0.5, hw - 0.5))
-        } else {
-            let p1 = Vec2::new(-pitch::HALF_LENGTH, -hw) - b;
-            let p2 = Vec2::new(-pitch::HALF_LENGTH, hw) - b;
-            let u = p1 / p1.norm() + p2 / p2.norm();
-            let s = (gx - b.x) / u.x.min(-1e-6);
-            let p = b + u * s;
-            Vec2::new(p.x, p.y.clamp(-hw, hw))
-        };
+    /// To the guard point for the ball (where the ball will be when someone
+    /// reaches it, if nobody has it), then wait there facing along the goal
+    /// mouth, ready to dash to either post.
+    pub(crate) fn goalie_position(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
+        let path = &self.sit.path[..self.sit.path_len];
+        let controlled = self.sit.opp_can_kick || self.sit.mate_kickable.iter().any(|&b| b);
+        let ahead = if controlled { 0 } else { self.sit.our_t.min(self.sit.opp_t) as usize };
+        let base = path.get(ahead.min(path.len().saturating_sub(1))).copied().unwrap_or(self.sit.seen_ball);
+        let guard = match self.mem.guard {
+            // Worked out again once the ball moved by a few per cent of its distance.
+            Some(g) if g.ball.dist(base) < (0.04 * base.dist(OWN_GOAL)).clamp(0.3, 1.2) => g,
+            _ => {
+                let model = self.model.as_ref()?;
+                let g = guard_point(model, &obs.profile.server, &me.mover(), base, self.skill.goalie_skill);
+                self.mem.guard = Some(g);
+                g
+            }
+        };
+        let target = guard.point;
         let far = me.pos.dist(target);
-        let power = self.dash_power(obs, k, if far > 3.0 { 90.0 } else { 45.0 }, far > 6.0);
-        self.go_to(obs, k, target, power, 0.5).or_else(|| self.face(k, b, 20.0))
+        let tolerance = (0.1 * base.dist(me.pos)).clamp(0.4, 1.0);
+        let urgent = far > 3.0 || base.dist(OWN_GOAL) < 25.0;
+        let power = self.dash_power(obs, k, if far > 2.0 { 100.0 } else { 60.0 }, urgent);
+        if far > tolerance {
+            return self.go_to(obs, k, target, power, tolerance);
+        }
+        let diff = normalize_angle(guard.body - me.body).to_degrees();
+        (diff.abs() > 15.0).then_some(BodyCommand::Turn { moment: diff })
     }
 
     /// A shot it may not catch, or an attacker on top of it: away from the
@@ -180,5 +303,208 @@ impl Team {
             self.took_set_piece(k);
         }
         cmd
+    }
+}
+
+/// The catch direction (deg, relative to the body) that puts the ball at
+/// the side of the catch rectangle nearest the body, and its chance of
+/// success (rcss-physics: sure within the short length, falling linearly to
+/// 0 at the stretched length). None when the ball is beyond the rectangle.
+/// A lower `skill` aims straight at the ball.
+fn best_catch(sp: &ServerParams, stretch: f64, me: Vec2, body: f64, ball: Vec2, skill: f64) -> Option<(f64, f64)> {
+    let to = ball - me;
+    let r = to.norm();
+    let l_max = sp.catchable_area_l * stretch;
+    let l_min = sp.catchable_area_l * (2.0 - stretch);
+    let half_w = sp.catchable_area_w / 2.0;
+    if r > (l_max * l_max + half_w * half_w).sqrt() {
+        return None;
+    }
+    let straight = normalize_angle(to.angle() - body).to_degrees();
+    let side = if skill >= 0.5 { r.min(half_w - 0.02) } else { 0.0 };
+    let offset = if r > 1e-9 { (side / r).asin().to_degrees() } else { 0.0 };
+    let chance_at = |dir: f64| -> Option<f64> {
+        let rel = to.rotate(-(body + dir.to_radians()));
+        if rel.x < 0.0 || rel.x > l_max || rel.y.abs() > half_w {
+            return None;
+        }
+        Some(if rel.x <= l_min || l_max <= l_min { sp.catch_probability } else { sp.catch_probability * (l_max - rel.x) / (l_max - l_min) })
+    };
+    let mut best: Option<(f64, f64)> = None;
+    for dir in [straight - offset, straight + offset, straight] {
+        let dir = dir.clamp(sp.min_catch_angle, sp.max_catch_angle);
+        if let Some(chance) = chance_at(dir) {
+            if best.is_none_or(|(_, c)| chance > c + 1e-9) {
+                best = Some((dir, chance));
+            }
+        }
+    }
+    best
+}
+
+/// Slack (cycles) of a goalie moving as `m` against the ball path `path`
+/// (`path[t]` after `t` steps from the kick): the most cycles it has to
+/// spare at any point of the path in front of the line, less the cycle
+/// the kick itself takes to be seen. Negative: it is late by that much.
+fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64) -> i32 {
+    let mut best = -(MAX_CYCLES as i32);
+    for (t, &b) in path.iter().enumerate().skip(1) {
+        if b.x <= -pitch::HALF_LENGTH {
+            break;
+        }
+        let c = model.cycles_to(m, b, reach) as i32;
+        best = best.max(t as i32 - 1 - c);
+        if best >= GUARD_SLACK_CAP {
+            break;
+        }
+    }
+    best
+}
+
+/// The place, for the ball at `ball`, that leaves the least of the goal
+/// uncovered against a full-power shot: over depths and lateral places,
+/// the one whose worst target (the posts, the centre, between) has the
+/// most slack, capped, then nearest the preferred place. The goalie waits
+/// facing along the goal mouth (no turn before a dash to one post).
+fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, skill: f64) -> Guard {
+    let hw = sp.goal_half_width();
+    let reach = model.motion(me.player_type).catch_reach * (0.75 + 0.25 * skill.clamp(0.0, 1.0));
+    let at = |depth: f64, back: f64| -> Option<Vec2> {
+        let x = -pitch::HALF_LENGTH + depth;
+        let base = Vec2::new(-pitch::HALF_LENGTH - back, 0.0);
+        if ball.x <= x + 0.5 {
+            return None;
+        }
+        let y = base.y + (ball.y - base.y) * (x - base.x) / (ball.x - base.x);
+        Some(Vec2::new(x, y.clamp(-hw + 0.3, hw - 0.3)))
+    };
+    let waiting_body = |p: Vec2| -> f64 {
+        let d = (ball - p).angle();
+        // Face the far side's post: the longer run.
+        let toward_negative_y = if ball.y.abs() > 0.5 { ball.y > 0.0 } else { p.y > 0.0 };
+        normalize_angle(if toward_negative_y { d - std::f64::consts::FRAC_PI_2 } else { d + std::f64::consts::FRAC_PI_2 })
+    };
+    if ball.dist(OWN_GOAL) > GUARD_RANGE || ball.x <= -pitch::HALF_LENGTH + 1.3 {
+        let point = at(2.0, PREFERRED_BACK).unwrap_or(Vec2::new(-pitch::HALF_LENGTH + 0.8, ball.y.clamp(-hw + 0.5, hw - 0.5)));
+        return Guard { ball, point, body: waiting_body(point), slack: GUARD_SLACK_CAP };
+    }
+    let speed = sp.ball_speed_max;
+    let targets = [-(hw - 0.3), -hw / 2.0, 0.0, hw / 2.0, hw - 0.3];
+    let mut paths = [[Vec2::ZERO; MAX_CYCLES]; 5];
+    let mut lens = [0usize; 5];
+    let bounds = Vec2::new(pitch::HALF_LENGTH + 1.0, pitch::HALF_WIDTH + 1.0);
+    for (i, &y) in targets.iter().enumerate() {
+        let to = Vec2::new(-pitch::HALF_LENGTH, y) - ball;
+        let v = to / to.norm().max(1e-9) * speed;
+        lens[i] = model.ball_path(ball, v, bounds, &mut paths[i]);
+    }
+    let slacks = |m: &Mover| -> [i32; 5] { std::array::from_fn(|i| cover_slack(model, m, &paths[i][..lens[i]], reach)) };
+    let mover = |p: Vec2, body: f64| Mover { pos: p, vel: Vec2::ZERO, body, player_type: me.player_type, effort: me.effort };
+    // The worst target first, then the average, each capped: a covered
+    // target earns nothing more.
+    let value = |s: &[i32; 5]| -> f64 {
+        let capped = s.map(|x| x.clamp(-4, GUARD_SLACK_CAP) as f64);
+        capped.iter().copied().fold(f64::MAX, f64::min) + 0.25 * capped.iter().sum::<f64>() / 5.0
+    };
+    let consider = |depth: f64, back: f64, best: &mut Option<(f64, Guard)>| {
+        if let Some(p) = at(depth, back) {
+            let body = waiting_body(p);
+            let s = slacks(&mover(p, body));
+            let score = value(&s) - 0.1 * (depth - PREFERRED_DEPTH).abs() - 0.01 * (back - PREFERRED_BACK).abs();
+            if best.as_ref().is_none_or(|(b, _)| score > *b) {
+                *best = Some((score, Guard { ball, point: p, body, slack: s.iter().copied().min().unwrap_or(0) }));
+            }
+        }
+    };
+    let mut best: Option<(f64, Guard)> = None;
+    let depth_of = |best: &Option<(f64, Guard)>| best.map_or(PREFERRED_DEPTH, |(_, g)| g.point.x + pitch::HALF_LENGTH);
+    for depth in GUARD_DEPTHS {
+        consider(depth, PREFERRED_BACK, &mut best);
+    }
+    let depth = depth_of(&best);
+    let mut best_back = PREFERRED_BACK;
+    let mut best_score = best.map_or(f64::MIN, |(s, _)| s);
+    for back in GUARD_BACKS {
+        consider(depth, back, &mut best);
+        if best.is_some_and(|(s, _)| s > best_score) {
+            best_score = best.map_or(f64::MIN, |(s, _)| s);
+            best_back = back;
+        }
+    }
+    for depth in GUARD_DEPTHS {
+        consider(depth, best_back, &mut best);
+    }
+    // The waiting body: along the mouth either way, or facing the ball.
+    if let Some((_, g)) = best.as_mut() {
+        let d = (ball - g.point).angle();
+        let options = [g.body, normalize_angle(g.body + std::f64::consts::PI), d];
+        let scored = options.map(|b| (value(&slacks(&mover(g.point, b))), b));
+        if let Some(&(_, b)) = scored.iter().max_by(|x, y| x.0.total_cmp(&y.0)) {
+            g.body = b;
+        }
+    }
+    best.map_or_else(
+        || {
+            let point = Vec2::new(-pitch::HALF_LENGTH + 0.8, ball.y.clamp(-hw + 0.5, hw - 0.5));
+            Guard { ball, point, body: waiting_body(point), slack: 0 }
+        },
+        |(_, g)| g,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use goalmine_core::Profile;
+
+    fn setup() -> (Profile, ReachModel, Mover) {
+        let profile = Profile::v19();
+        let model = ReachModel::new(&profile, &[]);
+        let me = Mover { pos: Vec2::new(-51.0, 0.0), vel: Vec2::ZERO, body: 0.0, player_type: 0, effort: 1.0 };
+        (profile, model, me)
+    }
+
+    #[test]
+    fn the_guard_point_stays_near_the_line_and_inside_the_posts() {
+        let (profile, model, me) = setup();
+        let hw = profile.server.goal_half_width();
+        for d in [10.0, 15.0, 20.0, 25.0, 30.0, 45.0] {
+            for a in [-50.0_f64, -25.0, 0.0, 25.0, 50.0] {
+                let ball = OWN_GOAL + Vec2::polar(d, a.to_radians());
+                let g = guard_point(&model, &profile.server, &me, ball, 0.95);
+                let depth = g.point.x + pitch::HALF_LENGTH;
+                assert!((0.5..=4.0).contains(&depth), "ball {ball:?}: depth {depth}");
+                assert!(g.point.y.abs() < hw, "ball {ball:?}: {g:?}");
+                // On the ball's side of the goal, never beyond it.
+                assert!(g.point.y * ball.y >= -1e-9 && g.point.y.abs() <= ball.y.abs() + 1e-9, "ball {ball:?}: {g:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn from_25_m_the_guard_point_covers_every_target() {
+        let (profile, model, me) = setup();
+        for a in [-30.0_f64, 0.0, 30.0] {
+            let ball = OWN_GOAL + Vec2::polar(25.0, a.to_radians());
+            let g = guard_point(&model, &profile.server, &me, ball, 1.0);
+            assert!(g.slack >= 0, "ball {ball:?}: {g:?}");
+        }
+    }
+
+    #[test]
+    fn the_catch_puts_the_ball_at_the_side_of_the_rectangle() {
+        let sp = Profile::v19().server;
+        let me = Vec2::new(-50.0, 0.0);
+        // 1.25 m straight ahead: beyond catchable_area_l (1.2) along the
+        // catch direction, inside the rectangle when turned by asin(0.48/1.25).
+        let ball = me + Vec2::new(1.25, 0.0);
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, ball, 0.0), None);
+        let (dir, chance) = best_catch(&sp, 1.0, me, 0.0, ball, 1.0).expect("catchable at the side");
+        assert!((dir.abs() - (0.48_f64 / 1.25).asin().to_degrees()).abs() < 1e-6, "dir {dir}");
+        assert_eq!(chance, sp.catch_probability);
+        // Behind the body, beyond the catch angles: no catch.
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me - Vec2::new(1.0, 0.0), 1.0), None);
+        // Beyond the far corner of the rectangle: no catch.
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.35, 0.0), 1.0), None);
     }
 }

@@ -70,6 +70,8 @@ pub(crate) struct Memory {
     pub changed_at: u64,
     /// Tackle counters seen last cycle (a rise with the tackle bit = a tackle).
     pub tackles: [u32; 22],
+    /// The goalie's last guard point and the ball it was worked out for.
+    pub guard: Option<crate::goalie::Guard>,
 }
 
 /// One side's players.
@@ -180,10 +182,13 @@ impl Team {
             Mode::BeforeKickOff | Mode::AfterGoal { .. } => self.line_up(obs, k),
             Mode::Over | Mode::Other => None,
             Mode::PlayOn => {
-                if self.skill.hesitation > 0.0 && self.rng.unit() < self.skill.hesitation && !self.sit.mate_kickable[k] {
+                let goalie = Team::is_goalie(unum) && self.sit.pl[k].goalie;
+                // An alert goalie does not hesitate against a shot.
+                let saving = goalie && self.goalie_alert() && self.sit.ball_vel.x < -0.3;
+                if self.skill.hesitation > 0.0 && self.rng.unit() < self.skill.hesitation && !self.sit.mate_kickable[k] && !saving {
                     return None;
                 }
-                if Team::is_goalie(unum) && self.sit.pl[k].goalie {
+                if goalie {
                     self.goalie_play_on(obs, k)
                 } else {
                     self.field_play_on(obs, k)
