@@ -1,5 +1,5 @@
 //! The goalie benchmark from the command line (the CLI is `goalmine bench goalie`):
-//! `cargo run --release -p goalmine-play --example goalie_bench -- PRESET SHOTS [SEED] [PROFILE]`.
+//! `cargo run --release -p goalmine-play --example goalie_bench -- PRESET SHOTS [SEED] [PROFILE] [left|right]`.
 
 use goalmine_core::Profile;
 use goalmine_play::{bench_goalie, GoalieBenchConfig};
@@ -12,7 +12,10 @@ fn main() {
     let seed = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0);
     let profile = Profile::by_name(args.get(4).map_or("v19", |s| s.as_str())).expect("v19 or v11");
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let cfg = GoalieBenchConfig::new(profile, vec![10.0, 15.0, 20.0, 25.0, 30.0], shots, seed, workers);
+    let mut cfg = GoalieBenchConfig::new(profile, vec![10.0, 15.0, 20.0, 25.0, 30.0], shots, seed, workers);
+    if args.get(5).is_some_and(|s| s == "right") {
+        cfg.goalie_side = goalmine_core::Side::Right;
+    }
     let report = bench_goalie(&preset, &cfg, &|_, _| true).expect("the benchmark runs");
     println!(
         "{:>5} {:>6} {:>6} {:>8} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6}",

@@ -31,12 +31,17 @@ use goalmine_team::reach::{Mover, ReachModel, MAX_CYCLES};
 use goalmine_team::{Preset, Team};
 
 /// The goalie's side: it defends the goal at x = -52.5.
-fn goalie_id() -> PlayerId {
-    PlayerId::new(Side::Left, 1)
+fn goalie_id(side: Side) -> PlayerId {
+    PlayerId::new(side, 1)
 }
 
-fn shooter_id() -> PlayerId {
-    PlayerId::new(Side::Right, 9)
+fn shooter_id(side: Side) -> PlayerId {
+    PlayerId::new(side.opponent(), 9)
+}
+
+/// The left goal's frame to the goalie's side and back (x mirrored for the right goal).
+fn mirror(side: Side, v: Vec2) -> Vec2 {
+    if side == Side::Left { v } else { Vec2::new(-v.x, v.y) }
 }
 /// Longest flight followed after the kick (cycles); a full kick stops after ~45 m.
 const FLIGHT_CYCLES: u32 = 80;
@@ -55,6 +60,8 @@ pub struct GoalieBenchConfig {
     /// Cycles the goalie positions itself while the trainer holds the ball.
     pub settle_cycles: u32,
     pub workers: usize,
+    /// The side whose goalie faces the shots (the figures are in the left goal's frame either way).
+    pub goalie_side: Side,
 }
 
 impl GoalieBenchConfig {
@@ -66,15 +73,7 @@ impl GoalieBenchConfig {
         seed: u64,
         workers: usize,
     ) -> Self {
-        GoalieBenchConfig {
-            profile,
-            distances,
-            shots,
-            seed,
-            max_angle_deg: 50.0,
-            settle_cycles: 30,
-            workers,
-        }
+        GoalieBenchConfig { profile, distances, shots, seed, max_angle_deg: 50.0, settle_cycles: 30, workers, goalie_side: Side::Left }
     }
 }
 
@@ -252,8 +251,8 @@ impl Client for Shooter {
 }
 
 /// What the goalie did to the ball.
-#[derive(Default)]
 struct GoalieTouches {
+    goalie: PlayerId,
     caught: bool,
     touched: bool,
 }
@@ -265,12 +264,12 @@ impl EventSink for GoalieTouches {
                 player,
                 success,
                 punched,
-            } if player == goalie_id() => {
+            } if player == self.goalie => {
                 self.caught |= success;
                 self.touched |= success || punched;
             }
             Event::Kick { player, .. } | Event::BallCollision { player }
-                if player == goalie_id() =>
+                if player == self.goalie =>
             {
                 self.touched = true
             }
@@ -278,7 +277,7 @@ impl EventSink for GoalieTouches {
                 player,
                 success: true,
                 ..
-            } if player == goalie_id() => self.touched = true,
+            } if player == self.goalie => self.touched = true,
             _ => {}
         }
     }
@@ -298,77 +297,54 @@ fn one_shot(
     let hw = sp.goal_half_width();
     let angle = (2.0 * rng.unit() - 1.0) * config.max_angle_deg;
     let target_y = (2.0 * rng.unit() - 1.0) * (hw - sp.ball_size);
+    // Drawn in the left goal's frame, played on the goalie's side.
+    let side = config.goalie_side;
+    let (keeper, kicker) = (goalie_id(side), shooter_id(side));
     let goal = Vec2::new(-pitch::HALF_LENGTH, 0.0);
     let ball = goal + Vec2::polar(distance, angle.to_radians());
     let target = Vec2::new(-pitch::HALF_LENGTH, target_y);
+    let (ball_g, target_g, goal_g) = (mirror(side, ball), mirror(side, target), mirror(side, goal));
 
     let mut world = World::new(profile.clone(), rng.next_u64())?;
-    world.connect(goalie_id(), true);
-    world.connect(shooter_id(), false);
-    let aim = (target - ball) / (target - ball).norm();
-    let touch =
-        world.player_types[world.player(shooter_id()).player_type].player_size + sp.ball_size;
-    let shooter_at = ball - aim * touch;
+    world.connect(keeper, true);
+    world.connect(kicker, false);
+    let aim = (target_g - ball_g) / (target_g - ball_g).norm();
+    let touch = world.player_types[world.player(kicker).player_type].player_size + sp.ball_size;
+    let shooter_at = ball_g - aim * touch;
     let hold = |w: &mut World| {
-        trainer::place_ball(w, ball, Vec2::ZERO);
-        trainer::place_player(
-            w,
-            shooter_id(),
-            shooter_at,
-            Vec2::ZERO,
-            aim.angle().to_degrees(),
-        );
+        trainer::place_ball(w, ball_g, Vec2::ZERO);
+        trainer::place_player(w, kicker, shooter_at, Vec2::ZERO, aim.angle().to_degrees());
     };
     hold(&mut world);
-    let facing = (ball - goal).angle().to_degrees();
-    trainer::place_player(
-        &mut world,
-        goalie_id(),
-        goal + Vec2::new(1.0, 0.0),
-        Vec2::ZERO,
-        facing,
-    );
+    let facing = (ball_g - goal_g).angle().to_degrees();
+    trainer::place_player(&mut world, keeper, mirror(side, goal + Vec2::new(1.0, 0.0)), Vec2::ZERO, facing);
     trainer::change_mode(&mut world, PlayMode::PlayOn, &mut ());
 
-    let mut goalie = TeamClient(Team::new(Side::Left, preset, rng.next_u64()));
+    let mut goalie = TeamClient(Team::new(side, preset, rng.next_u64()));
     let mut shooter = Shooter { kick: false };
     let mut frame = Frame::empty();
-    let mut touches = GoalieTouches::default();
+    let fresh = || GoalieTouches { goalie: keeper, caught: false, touched: false };
+    let mut touches = fresh();
     for _ in 0..config.settle_cycles {
-        cycle(
-            &mut world,
-            &mut frame,
-            &mut goalie,
-            &mut shooter,
-            &mut touches,
-        );
+        cycle(&mut world, &mut frame, (keeper, &mut goalie), (kicker, &mut shooter), &mut touches);
         if world.play_mode != PlayMode::PlayOn {
             trainer::change_mode(&mut world, PlayMode::PlayOn, &mut ());
         }
         hold(&mut world);
     }
-    let goalie_at = world.player(goalie_id()).pos;
-    touches = GoalieTouches::default();
+    let goalie_at = mirror(side, world.player(keeper).pos);
+    touches = fresh();
     shooter.kick = true;
-    cycle(
-        &mut world,
-        &mut frame,
-        &mut goalie,
-        &mut shooter,
-        &mut touches,
-    );
+    cycle(&mut world, &mut frame, (keeper, &mut goalie), (kicker, &mut shooter), &mut touches);
 
-    // The bound, from the frame the goalie reacts to.
+    // The bound, from the frame the goalie reacts to, in the left goal's frame.
     let kicked = world.to_frame();
     let model = ReachModel::new(profile, &world.player_types);
     let mut path = [Vec2::ZERO; MAX_CYCLES + 1];
     let bounds = Vec2::new(pitch::HALF_LENGTH + 5.0, pitch::HALF_WIDTH + 5.0);
-    let n = model.ball_path(kicked.ball.pos, kicked.ball.vel, bounds, &mut path);
+    let n = model.ball_path(mirror(side, kicked.ball.pos), mirror(side, kicked.ball.vel), bounds, &mut path);
     let path = &path[..n];
-    let crossing = path
-        .windows(2)
-        .enumerate()
-        .find(|(_, w)| w[1].x < -pitch::HALF_LENGTH && w[0].x >= -pitch::HALF_LENGTH);
+    let crossing = path.windows(2).enumerate().find(|(_, w)| w[1].x < -pitch::HALF_LENGTH && w[0].x >= -pitch::HALF_LENGTH);
     let (cross_y, ball_cycles) = match crossing {
         Some((t, w)) => {
             let s = (w[0].x + pitch::HALF_LENGTH) / (w[0].x - w[1].x);
@@ -377,10 +353,13 @@ fn one_shot(
         None => (f64::NAN, None),
     };
     let on_target = cross_y.abs() < hw;
-    let mover = Mover::from_state(kicked.player(goalie_id()));
-    let catch_cycle = model.first_catch_cycle(&mover, path, -pitch::HALF_LENGTH, |b| {
-        pitch::in_penalty_area(b, -1.0, 0.0)
-    });
+    let mut mover = Mover::from_state(kicked.player(keeper));
+    if side == Side::Right {
+        mover.pos = mirror(side, mover.pos);
+        mover.vel = mirror(side, mover.vel);
+        mover.body = goalmine_core::normalize_angle(std::f64::consts::PI - mover.body);
+    }
+    let catch_cycle = model.first_catch_cycle(&mover, path, -pitch::HALF_LENGTH, |b| pitch::in_penalty_area(b, -1.0, 0.0));
 
     let mut outcome = None;
     for _ in 0..FLIGHT_CYCLES {
@@ -395,13 +374,7 @@ fn one_shot(
         if world.play_mode != PlayMode::PlayOn || world.ball.vel.norm() < 0.05 {
             break;
         }
-        cycle(
-            &mut world,
-            &mut frame,
-            &mut goalie,
-            &mut shooter,
-            &mut touches,
-        );
+        cycle(&mut world, &mut frame, (keeper, &mut goalie), (kicker, &mut shooter), &mut touches);
     }
     let outcome = outcome.unwrap_or(if touches.caught {
         BenchOutcome::Caught
@@ -427,12 +400,12 @@ fn one_shot(
 fn cycle(
     world: &mut World,
     frame: &mut Frame,
-    goalie: &mut TeamClient,
-    shooter: &mut Shooter,
+    goalie: (PlayerId, &mut TeamClient),
+    shooter: (PlayerId, &mut Shooter),
     sink: &mut GoalieTouches,
 ) {
     let mut clients: [Option<&mut dyn Client>; 22] = std::array::from_fn(|_| None);
-    clients[goalie_id().index()] = Some(goalie);
-    clients[shooter_id().index()] = Some(shooter);
+    clients[goalie.0.index()] = Some(goalie.1);
+    clients[shooter.0.index()] = Some(shooter.1);
     run_cycle(world, frame, &mut clients, sink);
 }

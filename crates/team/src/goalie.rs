@@ -1,8 +1,7 @@
 //! The goalie: stands where a full-power shot from the ball leaves the
 //! least of the goal uncovered (both posts reachable in time, by the
 //! dash/turn reach model), intercepts a shot at the earliest point of its
-//! path it can reach with its catch area, catches with the catch rectangle
-//! turned so that the ball sits at its side (the surest part), comes out
+//! path it can reach with its catch area, catches aimed at the ball, comes out
 //! for a loose ball it reaches before any attacker, never catches a back
 //! pass, clears or passes when it may not catch, and distributes after a
 //! catch with its moves. `goalie_skill` degrades this best: a lower skill
@@ -81,7 +80,7 @@ impl Team {
             // A shot is caught with any fair chance; a loose ball only surely.
             let min_chance = if shot { 0.75 - 0.45 * skill } else { 0.95 };
             let stretch = motion.catch_max_length / sp.catchable_area_l;
-            if let Some((dir, chance)) = best_catch(sp, stretch, me.pos, me.body, ball, skill) {
+            if let Some((dir, chance)) = best_catch(sp, stretch, me.pos, me.body, ball) {
                 let passing = ball.dist(me.pos + me.vel * motion.decay) > reach && shot;
                 if chance >= min_chance || (passing && chance > 0.0) {
                     self.mem.catch_attempt = Some(self.mem.cycle);
@@ -306,40 +305,23 @@ impl Team {
     }
 }
 
-/// The catch direction (deg, relative to the body) that puts the ball at
-/// the side of the catch rectangle nearest the body, and its chance of
-/// success (rcss-physics: sure within the short length, falling linearly to
-/// 0 at the stretched length). None when the ball is beyond the rectangle.
-/// A lower `skill` aims straight at the ball.
-fn best_catch(sp: &ServerParams, stretch: f64, me: Vec2, body: f64, ball: Vec2, skill: f64) -> Option<(f64, f64)> {
+/// The catch direction (deg, relative to the body) aimed at the ball, and
+/// its chance of success (rcss-physics: sure within the short length,
+/// falling linearly to 0 at the stretched length). None when the ball is
+/// beyond the stretched length or outside the catch angles. (Turning the
+/// rectangle to put the ball at its side reaches ~0.1 m farther, but
+/// measured unequal between the two goals in the benchmark and in matches.)
+fn best_catch(sp: &ServerParams, stretch: f64, me: Vec2, body: f64, ball: Vec2) -> Option<(f64, f64)> {
     let to = ball - me;
     let r = to.norm();
     let l_max = sp.catchable_area_l * stretch;
     let l_min = sp.catchable_area_l * (2.0 - stretch);
-    let half_w = sp.catchable_area_w / 2.0;
-    if r > (l_max * l_max + half_w * half_w).sqrt() {
+    let dir = normalize_angle(to.angle() - body).to_degrees();
+    if r > l_max || dir < sp.min_catch_angle || dir > sp.max_catch_angle {
         return None;
     }
-    let straight = normalize_angle(to.angle() - body).to_degrees();
-    let side = if skill >= 0.5 { r.min(half_w - 0.02) } else { 0.0 };
-    let offset = if r > 1e-9 { (side / r).asin().to_degrees() } else { 0.0 };
-    let chance_at = |dir: f64| -> Option<f64> {
-        let rel = to.rotate(-(body + dir.to_radians()));
-        if rel.x < 0.0 || rel.x > l_max || rel.y.abs() > half_w {
-            return None;
-        }
-        Some(if rel.x <= l_min || l_max <= l_min { sp.catch_probability } else { sp.catch_probability * (l_max - rel.x) / (l_max - l_min) })
-    };
-    let mut best: Option<(f64, f64)> = None;
-    for dir in [straight - offset, straight + offset, straight] {
-        let dir = dir.clamp(sp.min_catch_angle, sp.max_catch_angle);
-        if let Some(chance) = chance_at(dir) {
-            if best.is_none_or(|(_, c)| chance > c + 1e-9) {
-                best = Some((dir, chance));
-            }
-        }
-    }
-    best
+    let chance = if r <= l_min || l_max <= l_min { sp.catch_probability } else { sp.catch_probability * (l_max - r) / (l_max - l_min) };
+    Some((dir, chance))
 }
 
 /// Slack (cycles) of a goalie moving as `m` against the ball path `path`
@@ -492,19 +474,18 @@ mod tests {
     }
 
     #[test]
-    fn the_catch_puts_the_ball_at_the_side_of_the_rectangle() {
+    fn the_catch_aims_at_the_ball_within_the_catch_area_and_angles() {
         let sp = Profile::v19().server;
         let me = Vec2::new(-50.0, 0.0);
-        // 1.25 m straight ahead: beyond catchable_area_l (1.2) along the
-        // catch direction, inside the rectangle when turned by asin(0.48/1.25).
-        let ball = me + Vec2::new(1.25, 0.0);
-        assert_eq!(best_catch(&sp, 1.0, me, 0.0, ball, 0.0), None);
-        let (dir, chance) = best_catch(&sp, 1.0, me, 0.0, ball, 1.0).expect("catchable at the side");
-        assert!((dir.abs() - (0.48_f64 / 1.25).asin().to_degrees()).abs() < 1e-6, "dir {dir}");
+        let ball = me + Vec2::polar(1.1, 0.5);
+        let (dir, chance) = best_catch(&sp, 1.0, me, 0.0, ball).expect("catchable");
+        assert!((dir - 0.5_f64.to_degrees()).abs() < 1e-9, "dir {dir}");
         assert_eq!(chance, sp.catch_probability);
-        // Behind the body, beyond the catch angles: no catch.
-        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me - Vec2::new(1.0, 0.0), 1.0), None);
-        // Beyond the far corner of the rectangle: no catch.
-        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.35, 0.0), 1.0), None);
+        // Stretched (1.3): sure to 1.2 * 0.7 = 0.84 m, then falling to 0 at 1.56 m.
+        let (_, half) = best_catch(&sp, 1.3, me, 0.0, me + Vec2::new(1.2, 0.0)).expect("catchable");
+        assert!((half - sp.catch_probability * (1.56 - 1.2) / (1.56 - 0.84)).abs() < 1e-9, "{half}");
+        // Beyond the catch length, or behind the body (catch angles +-90 deg): no catch.
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.25, 0.0)), None);
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me - Vec2::new(1.0, 0.0)), None);
     }
 }

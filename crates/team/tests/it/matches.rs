@@ -13,10 +13,12 @@ fn mid_pair(seed: u64) -> (Team, Team) {
 
 #[test]
 fn full_mid_vs_mid_matches_look_like_soccer() {
-    // Two matches with fixed seeds (one match may well end 0-0).
+    // Six matches with fixed seeds: goalies that save long shots as real ones
+    // do leave ~0.5 goals per mid match (shots from 20-28 m), so two matches
+    // may well both end 0-0; six give ~3 goals.
     let (mut goals, mut shots, mut catches, mut kick_ins, mut goal_kicks, mut corners) = (0, 0, 0, 0, 0, 0);
     let mut longest = 0;
-    for seed in [11, 12] {
+    for seed in 11..=16 {
         let (mut l, mut r) = mid_pair(seed);
         let (w, tally, longest_still) = play_match(&mut l, &mut r, Profile::v19(), seed);
         assert_eq!(w.play_mode, PlayMode::TimeOver);
