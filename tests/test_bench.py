@@ -45,9 +45,17 @@ def test_same_seed_same_report_whatever_the_workers(elite: GoalieBenchReport) ->
     assert again.rows.equals(elite.rows)
 
 
-def test_an_unknown_preset_names_the_presets() -> None:
+def test_an_unknown_preset_or_side_names_the_choices() -> None:
     with pytest.raises(GoalmineError, match="mid"):
         bench_goalie("nobody", shots=1)
+    with pytest.raises(GoalmineError, match="right"):
+        bench_goalie("mid", shots=1, goalie_side="up")
+
+
+def test_the_right_goal_faces_the_same_shots_mirrored(elite: GoalieBenchReport) -> None:
+    right = bench_goalie("elite", distances=[10.0, 25.0], shots=30, seed=3, workers=2, goalie_side="right")
+    for col in ("distance", "angle_deg", "ball_x", "ball_y", "target_y"):
+        assert right.shots[col].tolist() == pytest.approx(elite.shots[col].tolist())
 
 
 def test_cli_json_and_plot(runner: CliRunner, tmp_path: Path) -> None:

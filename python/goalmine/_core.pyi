@@ -219,5 +219,6 @@ def bench_goalie(
     profile: str = "v19",
     max_angle_deg: float = 50.0,
     settle_cycles: int = 30,
+    goalie_side: str = "left",
     progress: Callable[[int, int], object] | None = None,
 ) -> _GoalieBenchDict: ...

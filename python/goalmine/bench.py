@@ -76,9 +76,13 @@ def bench_goalie(
     workers: int = 1,
     max_angle_deg: float = 50.0,
     settle_cycles: int = 30,
+    goalie_side: str = "left",
     progress: Callable[[int, int], object] | None = None,
 ) -> GoalieBenchReport:
     """Runs ``shots`` shots per distance at ``preset``'s goalie (same seed, same report).
+
+    ``goalie_side`` ("left" or "right") picks the goal it defends; the figures are in the left
+    goal's frame either way, so both sides face the same shots mirrored.
 
     Examples
     --------
@@ -87,7 +91,7 @@ def bench_goalie(
     5
     """
     raw = _core.bench_goalie(preset, [float(d) for d in distances], shots, seed, workers, profile, max_angle_deg,
-                             settle_cycles, progress)
+                             settle_cycles, goalie_side, progress)
     rows = pd.DataFrame(raw["rows"])
     table = pd.DataFrame(raw["shots"])
     for col in ("ball_cycles", "catch_cycle"):

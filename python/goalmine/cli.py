@@ -109,6 +109,8 @@ def bench_goalie_cmd(
     shots: Annotated[int, typer.Option(min=1, help="Shots per distance.")] = 200,
     seed: Annotated[int, typer.Option(min=0, help="Seed of the shots (same seed, same report).")] = 0,
     workers: Annotated[int | None, typer.Option(min=1, help="Shots run at once (default: every core).")] = None,
+    side: Annotated[str, typer.Option(help="The goal the goalie defends: left or right (the same shots, mirrored).")] =
+        "left",
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON (one object per preset) instead of tables.")] = False,
     plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of efficiency by distance to this file.")] = None,
 ) -> None:
@@ -130,7 +132,7 @@ def bench_goalie_cmd(
                 progress.update(task, completed=done)
 
             reports.append(_run(lambda: bench_goalie(name, distances=ds, shots=shots, seed=seed, profile=profile,
-                                                     workers=n_workers, progress=advance)))
+                                                     workers=n_workers, goalie_side=side, progress=advance)))
     if plot is not None:
         plot_goalie_bench(reports, plot)
     for report in reports:
@@ -138,7 +140,7 @@ def bench_goalie_cmd(
             typer.echo(json.dumps(report.to_dict()))
             continue
         place = report.goalie_depth().set_index("distance")
-        t = Table(title=f"goalie of {report.preset} ({report.profile}), seed {seed}")
+        t = Table(title=f"goalie of {report.preset} ({report.profile}, {side} goal), seed {seed}")
         for col in ("d (m)", "shots", "on target", "saveable", "saved", "goals", "caught", "cleared", "out",
                     "efficiency", "goalie depth / |y| (m)"):
             t.add_column(col, justify="right")

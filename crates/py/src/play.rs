@@ -291,7 +291,7 @@ pub fn play_tournament_shots<'py>(
 /// `{"preset", "profile", "rows": [per distance], "shots": {column: list}}`.
 /// `progress(done, total)` is called after each shot.
 #[pyfunction]
-#[pyo3(signature = (preset, distances, shots, seed, workers, profile = "v19", max_angle_deg = 50.0, settle_cycles = 30, progress = None))]
+#[pyo3(signature = (preset, distances, shots, seed, workers, profile = "v19", max_angle_deg = 50.0, settle_cycles = 30, goalie_side = "left", progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn bench_goalie<'py>(
     py: Python<'py>,
@@ -303,12 +303,21 @@ pub fn bench_goalie<'py>(
     profile: &str,
     max_angle_deg: f64,
     settle_cycles: u32,
+    goalie_side: &str,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let team = self::preset("preset", preset)?;
+    let side = match goalie_side {
+        "left" => goalmine_core::Side::Left,
+        "right" => goalmine_core::Side::Right,
+        other => {
+            return Err(Error::UnknownName { arg: "goalie_side", what: "side", found: other.to_string(), expected: vec!["left".into(), "right".into()] }.into())
+        }
+    };
     let mut cfg = GoalieBenchConfig::new(self::profile(profile, None)?, distances, shots, seed, workers);
     cfg.max_angle_deg = max_angle_deg;
     cfg.settle_cycles = settle_cycles;
+    cfg.goalie_side = side;
     let report = crate::detach::run_with_progress(py, progress.as_ref(), |report| bench_goalie_run(&team, &cfg, report))?;
     let d = PyDict::new(py);
     d.set_item("preset", &report.preset)?;
