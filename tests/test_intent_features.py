@@ -10,7 +10,8 @@ from goalmine import data, play
 
 
 def test_intent_features_join_the_detected_shots_on_the_frame_the_shooter_saw() -> None:
-    live = play.play_tournament_shots(["mid", "strong"], rounds=1, seed=11, workers=2, cycles=3000)
+    # Two rounds: with goalies that catch long shots, one round of short matches may detect a single shot.
+    live = play.play_tournament_shots(["mid", "strong"], rounds=2, seed=11, workers=2, cycles=3000)
     names = data.feature_names()
     frames = []
     for m in live.live:

@@ -226,7 +226,9 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
     fake = types.ModuleType("goalmine.experiment_run")
     fake.run_experiment = run_experiment  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "goalmine.experiment_run", fake)
-    res = reproduce.run(reproduce.tiny_config(run_experiments=True, experiment_matches=4, seed=3), tmp_path / "r")
+    # A novice side in the tiny tournament: its goalie concedes enough goals for every model to train.
+    config = reproduce.tiny_config(teams=("novice", "strong"), run_experiments=True, experiment_matches=4, seed=3)
+    res = reproduce.run(config, tmp_path / "r")
     assert [c["matches"] for c in calls] == [4, 4] and all(c["seed"] == 3 and c["team"] == "mid" for c in calls)
     mlp = str((tmp_path / "r" / "models" / "paper-mlp.json").resolve())
     assert calls[0]["a"] == f"paper:{mlp}"
