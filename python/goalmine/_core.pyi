@@ -4,7 +4,7 @@ from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
 __all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
-           "presets", "play_match", "play_tournament", "play_tournament_shots",
+           "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment", "shot_views", "score_features"]
 
@@ -228,3 +228,36 @@ def shot_views(
     sigma: str = "kok",
 ) -> list[_ShotViewDict | None]: ...
 def score_features(model: str, rows: list[list[float]]) -> list[float]: ...
+
+class _GoalieBenchRowDict(TypedDict):
+    distance: float
+    shots: int
+    on_target: int
+    saveable: int
+    saved: int
+    saved_saveable: int
+    saveable_wide: int
+    goals: int
+    caught: int
+    cleared: int
+    out: int
+    efficiency: float
+
+class _GoalieBenchDict(TypedDict):
+    preset: str
+    profile: str
+    rows: list[_GoalieBenchRowDict]
+    shots: dict[str, list[Any]]
+
+def bench_goalie(
+    preset: str,
+    distances: list[float],
+    shots: int,
+    seed: int,
+    workers: int,
+    profile: str = "v19",
+    max_angle_deg: float = 50.0,
+    settle_cycles: int = 30,
+    goalie_side: str = "left",
+    progress: Callable[[int, int], object] | None = None,
+) -> _GoalieBenchDict: ...

@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING, Annotated, Any, TypeVar, cast
 
 import typer
 from rich.console import Console
-from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn,
-                           TimeRemainingColumn)
+from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TaskID, TextColumn,
+                           TimeElapsedColumn, TimeRemainingColumn)
 from rich.table import Table
 
 from goalmine import _core
@@ -28,6 +28,8 @@ app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D."
                   add_completion=False, pretty_exceptions_enable=False)
 physics = typer.Typer(help="Physics reports from goalmine's rcssserver-faithful engine.", no_args_is_help=True)
 app.add_typer(physics, name="physics")
+bench_app = typer.Typer(help="Benchmarks of the engine's teams against physical bounds.", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
 log_app = typer.Typer(help="Read rcssserver logs (.rcg any version, .rcl; gzip or not).", no_args_is_help=True)
 app.add_typer(log_app, name="log")
 
@@ -207,6 +209,63 @@ def _replay_markdown(report: Any) -> str:
         lines.append(f"| {w['match']} | {w['time']} | {w['object']} | {w['group']} | {w['quantity']} | "
                      f"{w['predicted']:.4f} | {w['std']:.4f} | {w['actual']:.4f} | {_fmt(w['pit'], '.4f')} |")
     return "\n".join(lines) + "\n"
+
+
+@bench_app.command("goalie")
+def bench_goalie_cmd(
+    preset: Annotated[str, typer.Option(help="Comma-separated presets whose goalie faces the shots.")] = "mid",
+    profile: Annotated[str, typer.Option(help=f"Parameter profile: {', '.join(_core.profile_names())}.")] = "v19",
+    distances: Annotated[str | None, typer.Option(help="Comma-separated ball distances to the goal centre (m); "
+                                                  "default: goalmine.bench.DEFAULT_BENCH_DISTANCES.")] = None,
+    shots: Annotated[int, typer.Option(min=1, help="Shots per distance.")] = 200,
+    seed: Annotated[int, typer.Option(min=0, help="Seed of the shots (same seed, same report).")] = 0,
+    workers: Annotated[int | None, typer.Option(min=1, help="Shots run at once (default: every core).")] = None,
+    side: Annotated[str, typer.Option(help="The goal the goalie defends: left or right (the same shots, mirrored).")] =
+        "left",
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON (one object per preset) instead of tables.")] = False,
+    plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of efficiency by distance to this file.")] = None,
+) -> None:
+    """Full-power shots at a preset's goalie: goals, saves and efficiency against the physics bound of a save."""
+    from goalmine import play
+    from goalmine.bench import DEFAULT_BENCH_DISTANCES, bench_goalie, plot_goalie_bench
+
+    names = [p.strip() for p in preset.split(",") if p.strip()]
+    try:
+        ds = list(DEFAULT_BENCH_DISTANCES) if distances is None else [float(d) for d in distances.split(",") if d.strip()]
+    except ValueError:
+        raise typer.BadParameter(f"expected comma-separated numbers, got {distances!r}", param_hint="--distances")
+    n_workers = play.default_workers() if workers is None else workers
+    reports = []
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=err, transient=not err.is_terminal,
+                  disable=not err.is_terminal) as progress:
+        for name in names:
+            task = progress.add_task(f"{name}: {shots * len(ds)} shots", total=shots * len(ds))
+
+            def advance(done: int, _total: int, task: TaskID = task) -> None:
+                progress.update(task, completed=done)
+
+            reports.append(_run(lambda: bench_goalie(name, distances=ds, shots=shots, seed=seed, profile=profile,
+                                                     workers=n_workers, goalie_side=side, progress=advance)))
+    if plot is not None:
+        plot_goalie_bench(reports, plot)
+    for report in reports:
+        if as_json:
+            typer.echo(json.dumps(report.to_dict()))
+            continue
+        place = report.goalie_depth().set_index("distance")
+        t = Table(title=f"goalie of {report.preset} ({report.profile}, {side} goal), seed {seed}")
+        for col in ("d (m)", "shots", "on target", "saveable", "saved", "goals", "caught", "cleared", "out",
+                    "efficiency", "goalie depth / |y| (m)"):
+            t.add_column(col, justify="right")
+        for r in report.rows.itertuples(index=False):
+            where = place.loc[r.distance]
+            t.add_row(f"{r.distance:g}", str(r.shots), str(r.on_target), str(r.saveable), str(r.saved), str(r.goals),
+                      str(r.caught), str(r.cleared), str(r.out), f"{r.efficiency:.3f}",
+                      f"{where.depth:.1f} / {where.abs_y:.1f}")
+        out.print(t)
+    if plot is not None:
+        err.print(f"wrote {plot}", highlight=False)
 
 
 @log_app.command("info")
