@@ -299,7 +299,8 @@ pub(crate) fn dash_cycles(dist: f64, accel: f64, decay: f64, v_max: f64) -> f64 
     // Past ~12 cycles decay^n is below 1e-4 of a cycle's worth: the asymptote is exact enough.
     let steps = if n * -ln_d > 9.0 { 0 } else { 2 };
     for _ in 0..steps {
-        let dn = math::powf(decay, n);
+        // decay^n for a fractional n, as exp(n ln decay): ln decay is at hand, and exp is a fifth of pow's cost.
+        let dn = math::exp(n * ln_d);
         let f = v * (n - c * (1.0 - dn)) - dist;
         let df = v * (1.0 + c * dn * ln_d);
         n -= f / df;

@@ -110,7 +110,7 @@ fn only_one_body_command_and_moves_only_before_kick_off() {
 /// FNV-1a of `bits(play(99, v19, 1500))`, the scripted match above, written on one machine. The
 /// engine alone (no team): when the play crate's pinned log bytes change and this does not,
 /// the change is in the teams or the log writer.
-const PINNED_SCRIPTED_FNV: u64 = 0x9c10_4830_9c63_c4d0;
+const PINNED_SCRIPTED_FNV: u64 = 0x9cae_ef73_bd38_6aa0;
 
 #[test]
 fn the_same_scripted_match_on_every_machine() {
