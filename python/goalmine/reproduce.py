@@ -218,12 +218,16 @@ def _experiment_replay(a: str, b: str, cfg: ReproduceConfig, rows: pd.DataFrame,
     from goalmine import _core, experiment, view
 
     (pair, seed, side), = experiment.paired_seeds(2, cfg.seed)[:1]
+    log_dir = out / "replay"
+    # A run into a directory of an earlier run replaces that run's log.
+    for old in log_dir.glob("*.rc[gl]*"):
+        old.unlink()
     logged = _core.play_experiment(a, b, [(pair, seed, side)], team=cfg.experiment_team, profile=cfg.profile,
-                                   workers=1, log_dir=str(out / "replay"))
+                                   workers=1, log_dir=str(log_dir))
     first = rows.iloc[0]
     if (logged[0]["goals_a"], logged[0]["goals_b"]) != (int(first["goals_a"]), int(first["goals_b"])):
         return None
-    (rcg,) = (out / "replay").glob("*.rcg.gz")
+    (rcg,) = log_dir.glob("*.rcg.gz")
     view.write_replay(rcg, out / "replay.html", model=_model_of(a))
     return f"{out.name}/replay.html"
 
