@@ -213,3 +213,20 @@ def test_docstring_examples_run(module: str) -> None:
     mod = importlib.import_module(f"goalmine.models.{module}")
     result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_gbm_fits_when_a_column_has_a_few_values_only() -> None:
+    """A column with 1 or 3 values among 400 rows (a sixth defender in a tiny run): scikit-learn's
+    binning fails when the calibration or early-stopping split leaves it no value; the booster fits
+    it as a constant and still ranks by the rest."""
+    from goalmine.models import GBM
+
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=(400, 3))
+    y = (x[:, 0] + 0.3 * rng.normal(size=400) > 0).astype(int)
+    for kept in (1, 3):
+        xs = x.copy()
+        xs[kept:, 2] = np.nan
+        for seed in range(8):
+            p = GBM(calibration="isotonic", random_state=seed).fit(xs, y).predict_proba(xs)[:, 1]
+            assert np.corrcoef(p, xs[:, 0])[0, 1] > 0.7

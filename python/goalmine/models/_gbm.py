@@ -82,9 +82,6 @@ class GBM(ShotClassifierTags, ClassifierMixin, BaseEstimator):  # type: ignore[m
         t = (y == self.classes_[1]).astype(np.int64)
         # scikit-learn's binning fails on a column with no value at all (e.g. defender_6_x in a
         # small table); a constant stand-in is never split on, so the trees ignore the column.
-        all_nan = np.isnan(X).all(axis=0)
-        if all_nan.any():
-            X = np.where(all_nan, 0.0, X)
         # early stopping holds out 10% of the rows, stratified: too few rows for that -> no stopping
         early = self.early_stopping if min(t.sum(), (1 - t).sum()) >= 20 else False
         booster = HistGradientBoostingClassifier(
@@ -95,12 +92,12 @@ class GBM(ShotClassifierTags, ClassifierMixin, BaseEstimator):  # type: ignore[m
         if self.calibration != "none":
             x_fit, x_cal, t_fit, t_cal = train_test_split(X, t, test_size=self.calibration_fraction,
                                                           stratify=t, random_state=self.random_state)
-            booster.fit(x_fit, t_fit)
+            booster.fit(_without_near_empty_columns(x_fit), t_fit)
             self.booster_ = booster
             self.calibration_ = Calibration.fit(self.calibration, booster.decision_function(x_cal),
                                                 t_cal.astype(np.float64))
         else:
-            booster.fit(X, t)
+            booster.fit(_without_near_empty_columns(X), t)
             self.booster_ = booster
             self.calibration_ = Calibration("none")
         self.n_iter_ = int(booster.n_iter_)
@@ -120,3 +117,20 @@ class GBM(ShotClassifierTags, ClassifierMixin, BaseEstimator):  # type: ignore[m
     def predict(self, X: Any) -> Any:
         goal = self.predict_proba(X)[:, 1] >= 0.5  # first: raises NotFittedError before classes_ is read
         return self.classes_[goal.astype(int)]
+
+
+#: A column with fewer values than this in the rows a booster is fitted on is fitted as a constant.
+MIN_FITTED_VALUES = 20
+
+
+def _without_near_empty_columns(X: FloatArray) -> FloatArray:
+    """``X`` with the columns of fewer than :data:`MIN_FITTED_VALUES` values (the rest NaN) set to 0.
+
+    scikit-learn's binning fails on a column without a value in the rows it bins (the booster's own
+    early-stopping split can leave it so), and a handful of values carries no split worth making. A
+    constant column is never split on, so the trees, and the scores of rows that do have the value,
+    are those of a booster that never saw the column.
+    """
+    sparse = np.isfinite(X).sum(axis=0) < MIN_FITTED_VALUES
+    return np.where(sparse, 0.0, X) if sparse.any() else X
+
