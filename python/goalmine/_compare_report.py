@@ -48,6 +48,8 @@ def _distance_histogram(c: Comparison, path: Path) -> Path:
     bins = [2.5 * k for k in range(19)]
     for side, colour in ((c.real, REAL_COLOUR), (c.engine, ENGINE_COLOUR)):
         d = side.open_play_shots["dist_ball_goal_centre"].to_numpy(dtype=float)
+        if d.size == 0:  # a side without open-play shots has no density to draw
+            continue
         ax.hist(np.clip(d, 0, 45), bins=bins, density=True, histtype="step", linewidth=2, color=colour,
                 label=f"{side.name} ({d.size} shots, median {np.median(d) if d.size else math.nan:.1f} m)")
     ax.set_xlabel("shot distance to the goal centre (m)")
