@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine import _core
+from goalmine import _core, report
 
 __all__ = ["DEFAULT_BENCH_DISTANCES", "GoalieBenchReport", "bench_goalie", "plot_goalie_bench"]
 
@@ -128,6 +128,4 @@ def plot_goalie_bench(reports: Sequence[GoalieBenchReport], path: str | Path) ->
         ax.legend(fontsize=7)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, format="png")
-    plt.close(fig)
-    return path
+    return report.save_figure(fig, path)

@@ -730,10 +730,15 @@ def compare_cmd(
     for col in ("reach margin", "real", "95% interval", "engine", "95% interval "):
         t.add_column(col, justify="left" if col == "reach margin" else "right")
     for row in result.reach_coarse.itertuples():
-        t.add_row(str(row.bin), f"{row.real_goals}/{row.real_shots} = {row.real_rate:.2f}",
-                  f"{row.real_low:.2f}-{row.real_high:.2f}",
-                  f"{row.engine_goals}/{row.engine_shots} = {row.engine_rate:.2f}",
-                  f"{row.engine_low:.2f}-{row.engine_high:.2f}")
+        cells = []
+        for who in ("real", "engine"):
+            shots, goals = getattr(row, f"{who}_shots"), getattr(row, f"{who}_goals")
+            if shots == 0:  # no shot in the bin: no rate, no interval
+                cells += [f"{goals}/{shots}", "-"]
+            else:
+                cells += [f"{goals}/{shots} = {getattr(row, f'{who}_rate'):.2f}",
+                          f"{getattr(row, f'{who}_low'):.2f}-{getattr(row, f'{who}_high'):.2f}"]
+        t.add_row(str(row.bin), *cells)
     out.print(t)
     for check in result.checks:
         mark = "[green]inside[/]" if check["passed"] else "[red]outside[/]"
