@@ -1,0 +1,1 @@
+//! goalmine's team as rcssserver clients.

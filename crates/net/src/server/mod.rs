@@ -1,0 +1,1 @@
+//! The engine as an rcssserver: sockets, handshake, sensors, commands, monitor.
