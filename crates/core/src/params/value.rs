@@ -24,25 +24,53 @@ impl fmt::Display for ParamValue {
 }
 
 /// Prints a float like C++'s `operator<<` with 6 significant digits
-/// (`3`, `0.94`, `130600`, `125.096`).
+/// (`3`, `0.94`, `130600`, `125.096`, `1e-05`).
 pub fn format_float(v: f64) -> String {
+    let mut out = Vec::with_capacity(12);
+    push_float(&mut out, v);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// [`format_float`] appended to a byte buffer, without allocating (the
+/// protocol's hot path prints thousands of numbers a cycle).
+pub fn push_float(out: &mut Vec<u8>, v: f64) {
+    use std::io::Write;
     if v == 0.0 {
-        return "0".into();
+        out.push(b'0');
+        return;
     }
     if !v.is_finite() {
-        return format!("{v}");
+        let _ = write!(out, "{v}");
+        return;
     }
-    let exp = crate::math::log10(v.abs()).floor() as i32;
-    if !(-5..6).contains(&exp) {
-        let s = format!("{:.5e}", v);
-        return s;
-    }
-    let decimals = (5 - exp).max(0) as usize;
-    let s = format!("{:.*}", decimals, v);
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    let start = out.len();
+    // Round to 6 significant digits first: the rounding may carry into the
+    // next power of ten (999999.7 -> 1e+06), which fixes the notation.
+    let _ = write!(out, "{:.5e}", v);
+    let e_pos = out[start..].iter().position(|&c| c == b'e').map_or(out.len(), |p| start + p);
+    let exp: i32 = std::str::from_utf8(&out[e_pos + 1..]).ok().and_then(|t| t.parse().ok()).unwrap_or(0);
+    if (-4..6).contains(&exp) {
+        out.truncate(start);
+        let decimals = (5 - exp).max(0) as usize;
+        let _ = write!(out, "{:.*}", decimals, v);
+        trim_fraction(out, start);
     } else {
-        s
+        // C++ style: trimmed mantissa, `e`, sign, at least two exponent digits.
+        out.truncate(e_pos);
+        trim_fraction(out, start);
+        let _ = write!(out, "e{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs());
+    }
+}
+
+/// Drops trailing fractional zeros (and a bare point) after `start`.
+fn trim_fraction(out: &mut Vec<u8>, start: usize) {
+    if out[start..].contains(&b'.') {
+        while out.last() == Some(&b'0') {
+            out.pop();
+        }
+        if out.last() == Some(&b'.') {
+            out.pop();
+        }
     }
 }
 
@@ -180,5 +208,11 @@ mod tests {
         assert_eq!(format_float(125.0959627), "125.096");
         assert_eq!(format_float(-0.004), "-0.004");
         assert_eq!(format_float(0.00125), "0.00125");
+        assert_eq!(format_float(1e-5), "1e-05");
+        assert_eq!(format_float(-2.5e-7), "-2.5e-07");
+        assert_eq!(format_float(999_999.7), "1e+06");
+        assert_eq!(format_float(1_234_567.0), "1.23457e+06");
+        assert_eq!(format_float(99.99996), "100");
+        assert_eq!(format_float(0.853022), "0.853022");
     }
 }

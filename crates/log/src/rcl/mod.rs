@@ -5,7 +5,7 @@
 mod parse;
 mod write;
 
-pub use parse::parse_sender;
+pub use parse::{client_commands, parse_sender, ClientCommands, CommandError};
 pub use write::RclWriter;
 
 use crate::error::{LogError, Warning};

@@ -69,41 +69,109 @@ pub fn parse_sender(who: &str) -> Option<Sender> {
 pub(crate) fn groups(s: &[u8]) -> Result<Vec<(usize, &[u8])>, usize> {
     let mut out = Vec::new();
     let mut i = 0;
-    while i < s.len() {
-        match s[i] {
-            b' ' | b'\t' | b'\r' | 0 => i += 1,
-            b'(' => {
-                let start = i;
-                let mut depth = 0i32;
-                let mut in_q = false;
-                while i < s.len() {
-                    let c = s[i];
-                    if in_q {
-                        if c == b'"' {
-                            in_q = false;
-                        }
-                    } else if c == b'"' {
-                        in_q = true;
-                    } else if c == b'(' {
-                        depth += 1;
-                    } else if c == b')' {
-                        depth -= 1;
-                        if depth == 0 {
-                            break;
-                        }
-                    }
-                    i += 1;
-                }
-                if i >= s.len() {
-                    return Err(start);
-                }
-                out.push((start, &s[start + 1..i]));
-                i += 1;
-            }
-            _ => return Err(i),
-        }
+    while let Some(g) = next_group(s, &mut i) {
+        out.push(g?);
     }
     Ok(out)
+}
+
+/// The next top-level `(...)` group at or after `*i` (blanks, tabs, CR, LF
+/// and NUL skipped): its start offset and its inside. `Err(offset)` where the
+/// text is not a balanced group.
+fn next_group<'a>(s: &'a [u8], i: &mut usize) -> Option<Result<(usize, &'a [u8]), usize>> {
+    while *i < s.len() && matches!(s[*i], b' ' | b'\t' | b'\r' | b'\n' | 0) {
+        *i += 1;
+    }
+    if *i >= s.len() {
+        return None;
+    }
+    if s[*i] != b'(' {
+        let at = *i;
+        *i = s.len();
+        return Some(Err(at));
+    }
+    let start = *i;
+    let mut depth = 0i32;
+    let mut in_q = false;
+    while *i < s.len() {
+        let c = s[*i];
+        if in_q {
+            if c == b'"' {
+                in_q = false;
+            }
+        } else if c == b'"' {
+            in_q = true;
+        } else if c == b'(' {
+            depth += 1;
+        } else if c == b')' {
+            depth -= 1;
+            if depth == 0 {
+                break;
+            }
+        }
+        *i += 1;
+    }
+    if *i >= s.len() {
+        *i = s.len();
+        return Some(Err(start));
+    }
+    let inside = &s[start + 1..*i];
+    *i += 1;
+    Some(Ok((start, inside)))
+}
+
+/// Why a client's message stopped parsing: the byte offset in the message
+/// and what was expected there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CommandError {
+    pub offset: usize,
+    pub expected: &'static str,
+}
+
+/// A client's message (`(turn 30)(turn_neck 20)(say "x")`, as the rcl logs
+/// it) read one command at a time, the way rcssserver executes them: the
+/// commands before the first error are good, the error ends the iteration.
+/// Numbers must be finite (`nan`, `inf` are errors, as in rcssserver's lexer).
+/// No allocation except the text of say and of unknown commands.
+pub struct ClientCommands<'a> {
+    text: &'a [u8],
+    pos: usize,
+    failed: bool,
+}
+
+/// Reads a client's message (see [`ClientCommands`]).
+pub fn client_commands(text: &[u8]) -> ClientCommands<'_> {
+    ClientCommands { text, pos: 0, failed: false }
+}
+
+impl Iterator for ClientCommands<'_> {
+    type Item = Result<Command, CommandError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.failed {
+            return None;
+        }
+        let r = match next_group(self.text, &mut self.pos)? {
+            Err(at) => Err(CommandError { offset: at, expected: "a balanced `(command ...)`" }),
+            Ok((start, g)) => match command(g) {
+                Err(e) => Err(CommandError { offset: start + 1 + e.pos, expected: e.expected }),
+                Ok(c) if !is_finite(&c) => Err(CommandError { offset: start + 1, expected: "finite numbers" }),
+                Ok(c) => Ok(c),
+            },
+        };
+        self.failed = r.is_err();
+        Some(r)
+    }
+}
+
+fn is_finite(c: &Command) -> bool {
+    match c {
+        Command::Body(b) => b.is_finite(),
+        Command::TurnNeck(a) => a.is_finite(),
+        Command::PointTo(Some((d, h))) => d.is_finite() && h.is_finite(),
+        Command::ChangeFocus(d, h) => d.is_finite() && h.is_finite(),
+        _ => true,
+    }
 }
 
 fn parse_commands(s: &[u8], base: usize) -> R<Vec<Command>> {
@@ -257,5 +325,24 @@ mod tests {
         assert!(parse_line(b"181,0\tRecv finalmen").is_err());
         assert!(parse_line(b"1,0\tRecv A_1: (kick 1)").is_err());
         assert!(parse_line(b"x,0\tRecv A_1: (kick 1 2)").is_err());
+    }
+
+    #[test]
+    fn client_messages_stop_at_the_first_error() {
+        // An unknown name is a command of its own: the caller decides (players get an error).
+        let got: Vec<_> = client_commands(b"(turn 30)(turn_neck 20)(bar)(dash 10)\0").collect();
+        assert_eq!(got.len(), 4);
+        assert_eq!(got[0], Ok(Command::Body(B::Turn { moment: 30.0 })));
+        assert_eq!(got[1], Ok(Command::TurnNeck(20.0)));
+        assert_eq!(got[2], Ok(Command::Other { name: "bar".into(), args: String::new() }));
+        let got: Vec<_> = client_commands(b"(turn 30)(kick 1)(dash 10)").collect();
+        assert_eq!(got.len(), 2);
+        assert_eq!(got[1].as_ref().unwrap_err().offset, 14);
+        let got: Vec<_> = client_commands(b"(dash nan)").collect();
+        assert!(got[0].is_err());
+        let got: Vec<_> = client_commands(b"(dash 10) x").collect();
+        assert_eq!(got[1], Err(CommandError { offset: 10, expected: "a balanced `(command ...)`" }));
+        assert!(client_commands(b"(dash 10").next().unwrap().is_err());
+        assert_eq!(client_commands(b" \0").count(), 0);
     }
 }

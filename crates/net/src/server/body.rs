@@ -1,0 +1,269 @@
+//! The body sensors: `sense_body` (rcss-protocol.md 4) and `fullstate` (6),
+//! in the formats of the client's protocol version, written into a reused
+//! buffer.
+
+use super::player::Slot;
+use goalmine_core::params::push_float;
+use goalmine_core::{math, normalize_angle, state, PlayMode, Side, ViewQuality};
+use goalmine_engine::World;
+use std::io::Write;
+
+/// `rint(v / step) * step` (round half to even), as rcssserver's `Quantize`.
+pub fn quantize(v: f64, step: f64) -> f64 {
+    (v / step).round_ties_even() * step
+}
+
+/// Degrees truncated toward zero (rcssserver's `Rad2IDeg`).
+fn trunc_deg(rad: f64) -> i64 {
+    rad.to_degrees() as i64
+}
+
+fn quality_name(q: ViewQuality) -> &'static str {
+    match q {
+        ViewQuality::High => "high",
+        ViewQuality::Low => "low",
+    }
+}
+
+fn card_name(p: &goalmine_engine::Player) -> &'static str {
+    if p.red_card {
+        "red"
+    } else if p.yellow_card {
+        "yellow"
+    } else {
+        "none"
+    }
+}
+
+/// The arm as sense_body reports it: the target's distance (rounded to
+/// 0.1 m) and direction (integer degrees) relative to the current head.
+fn arm_target(world: &World, slot: &Slot) -> (f64, i64) {
+    let p = &world.players[slot.id.index()];
+    match slot.arm.target {
+        Some(t) if slot.arm.expires > 0 => {
+            let rel = t - p.pos;
+            let dir = normalize_angle(rel.angle() - p.body - p.neck);
+            (quantize(rel.norm(), 0.1), dir.to_degrees().round_ties_even() as i64)
+        }
+        _ => (0.0, 0),
+    }
+}
+
+/// `(sense_body T ...)` for `slot`'s player.
+pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
+    let v = slot.version;
+    let p = &world.players[slot.id.index()];
+    let c = &p.counters;
+    out.clear();
+    let _ = write!(out, "(sense_body {} (view_mode {} {}) (stamina ", world.time, quality_name(p.view_quality), slot.view.name());
+    push_float(out, p.stamina);
+    out.push(b' ');
+    push_float(out, p.effort);
+    if v >= 13 {
+        out.push(b' ');
+        push_float(out, p.capacity);
+    }
+    out.extend_from_slice(b") (speed ");
+    push_float(out, quantize(p.vel.norm(), 0.01));
+    if v >= 6 {
+        let dir = normalize_angle(math::atan2(p.vel.y, p.vel.x) - p.body - p.neck);
+        let _ = write!(out, " {}", trunc_deg(dir));
+    }
+    out.push(b')');
+    if v >= 5 {
+        let _ = write!(out, " (head_angle {})", trunc_deg(p.neck));
+    }
+    let _ = write!(out, " (kick {}) (dash {}) (turn {}) (say {})", c.kick, c.dash, c.turn, c.say);
+    if v >= 5 {
+        let _ = write!(out, " (turn_neck {})", c.turn_neck);
+    }
+    if v >= 7 {
+        let _ = write!(out, " (catch {}) (move {}) (change_view {})", c.catch, c.moves, c.change_view);
+    }
+    if v >= 18 {
+        let _ = write!(out, " (change_focus {})", c.change_focus);
+    }
+    if v >= 8 {
+        let (dist, dir) = arm_target(world, slot);
+        let _ = write!(out, " (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+        push_float(out, dist);
+        let _ = write!(out, " {}) (count {}))", dir, c.pointto);
+        match slot.attention {
+            Some(t) => {
+                let _ = write!(out, " (focus (target {} {}) (count {}))", t.side.letter(), t.unum, c.attentionto);
+            }
+            None => {
+                let _ = write!(out, " (focus (target none) (count {}))", c.attentionto);
+            }
+        }
+        let _ = write!(out, " (tackle (expires {}) (count {}))", p.tackle_cycles, c.tackle);
+    }
+    if v >= 12 {
+        out.extend_from_slice(b" (collision");
+        let any = p.state & (state::BALL_COLLIDE | state::PLAYER_COLLIDE | state::POST_COLLIDE) != 0;
+        if !any {
+            out.extend_from_slice(b" none");
+        }
+        for (bit, name) in [(state::BALL_COLLIDE, " (ball)"), (state::PLAYER_COLLIDE, " (player)"), (state::POST_COLLIDE, " (post)")] {
+            if p.state & bit != 0 {
+                out.extend_from_slice(name.as_bytes());
+            }
+        }
+        out.push(b')');
+    }
+    if v >= 14 {
+        let _ = write!(out, " (foul (charged {}) (card {}))", p.foul_cycles, card_name(p));
+    }
+    if v >= 18 {
+        out.extend_from_slice(b" (focus_point ");
+        push_float(out, slot.focus.0);
+        out.push(b' ');
+        push_float(out, slot.focus.1);
+        out.push(b')');
+    }
+    out.push(b')');
+}
+
+/// The play mode fullstate reports: a free kick after a goalie's catch is
+/// `goalie_catch_ball_l/r`.
+fn fullstate_mode(world: &World) -> &'static str {
+    match (world.play_mode, world.referee.holder) {
+        (PlayMode::FreeKickL, Some(_)) => "goalie_catch_ball_l",
+        (PlayMode::FreeKickR, Some(_)) => "goalie_catch_ball_r",
+        (m, _) => m.name(),
+    }
+}
+
+fn push_floats(out: &mut Vec<u8>, values: &[f64]) {
+    for v in values {
+        out.push(b' ');
+        push_float(out, *v);
+    }
+}
+
+/// `(fullstate T ...)` (v13+ form; v18+ adds focus points and change_focus)
+/// for `slot`'s player: exact, absolute values of every enabled player.
+pub fn fullstate(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize) {
+    let slot = &slots[me];
+    let v = slot.version;
+    let p = &world.players[me];
+    let c = &p.counters;
+    out.clear();
+    let _ = write!(
+        out,
+        "(fullstate {} (pmode {}) (vmode {} {}) (count {} {} {} {} {} {} {} {}",
+        world.time,
+        fullstate_mode(world),
+        quality_name(p.view_quality),
+        slot.view.name(),
+        c.kick,
+        c.dash,
+        c.turn,
+        c.catch,
+        c.moves,
+        c.turn_neck,
+        c.change_view,
+        c.say
+    );
+    if v >= 18 {
+        let _ = write!(out, " {}", c.change_focus);
+    }
+    let target = match slot.arm.target {
+        Some(t) if slot.arm.expires > 0 => {
+            let rel = t - p.pos;
+            (rel.norm(), normalize_angle(rel.angle() - p.body - p.neck).to_degrees().round_ties_even())
+        }
+        _ => (0.0, 0.0),
+    };
+    let _ = write!(out, ") (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+    push_float(out, target.0);
+    let _ = write!(out, " {}) (count {}))", target.1, c.pointto);
+    let (us, them) = (slot.id.side.index(), slot.id.side.opponent().index());
+    let _ = write!(out, " (score {} {}) ((b)", world.score[us], world.score[them]);
+    push_floats(out, &[world.ball.pos.x, world.ball.pos.y, world.ball.vel.x, world.ball.vel.y]);
+    out.push(b')');
+    for (q, s) in world.players.iter().zip(slots) {
+        if !q.enabled {
+            continue;
+        }
+        let side = if q.id.side == Side::Left { 'l' } else { 'r' };
+        let _ = write!(out, " ((p {} {}{} {})", side, q.id.unum, if q.goalie { " g" } else { "" }, q.player_type);
+        push_floats(out, &[q.pos.x, q.pos.y, q.vel.x, q.vel.y, q.body.to_degrees(), q.neck.to_degrees()]);
+        if let Some(t) = s.arm.target.filter(|_| s.arm.expires > 0) {
+            let rel = t - q.pos;
+            // rcssserver prints the pointing direction in radians here.
+            push_floats(out, &[rel.norm(), normalize_angle(rel.angle() - q.body - q.neck)]);
+        }
+        if v >= 18 {
+            out.extend_from_slice(b" (focus_point");
+            push_floats(out, &[s.focus.0, s.focus.1]);
+            out.push(b')');
+        }
+        out.extend_from_slice(b" (stamina");
+        push_floats(out, &[q.stamina, q.effort, q.recovery, q.capacity]);
+        out.push(b')');
+        if q.tackle_cycles > 0 {
+            out.extend_from_slice(b" t");
+        } else if s.kick_marker {
+            out.extend_from_slice(b" k");
+        } else if q.foul_cycles > 0 {
+            out.extend_from_slice(b" f");
+        }
+        if q.red_card {
+            out.extend_from_slice(b" r");
+        } else if q.yellow_card {
+            out.extend_from_slice(b" y");
+        }
+        out.push(b')');
+    }
+    out.push(b')');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use goalmine_core::{PlayerId, Profile, Vec2};
+
+    fn world_with(id: PlayerId) -> World {
+        let mut w = World::new(Profile::v19(), 1).unwrap();
+        w.connect(id, false);
+        w
+    }
+
+    #[test]
+    fn sense_body_v19_as_rcssserver_prints_it() {
+        let id = PlayerId::new(Side::Left, 2);
+        let mut w = world_with(id);
+        w.time = 95;
+        let p = w.player_mut(id);
+        p.vel = Vec2::new(0.27, 0.0141);
+        p.counters.kick = 1;
+        let mut slot = Slot::new(id);
+        slot.version = 19;
+        let mut out = Vec::new();
+        sense_body(&mut out, &w, &slot);
+        assert_eq!(
+            String::from_utf8(out).unwrap(),
+            "(sense_body 95 (view_mode high normal) (stamina 8000 1 130600) (speed 0.27 2) (head_angle 0) (kick 1) \
+             (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) (change_focus 0) (arm (movable 0) \
+             (expires 0) (target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) (count 0)) \
+             (collision none) (foul (charged 0) (card none)) (focus_point 0 0))"
+        );
+    }
+
+    #[test]
+    fn fullstate_v19_lists_every_enabled_player() {
+        let id = PlayerId::new(Side::Left, 1);
+        let mut w = world_with(id);
+        w.connect(PlayerId::new(Side::Right, 1), true);
+        w.time = 2;
+        w.player_mut(id).pos = Vec2::new(-50.0, 0.0);
+        let mut slots: Vec<Slot> = (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect();
+        slots[0].version = 19;
+        let mut out = Vec::new();
+        fullstate(&mut out, &w, &slots, 0);
+        let text = String::from_utf8(out).unwrap();
+        assert!(text.starts_with("(fullstate 2 (pmode before_kick_off) (vmode high normal) (count 0 0 0 0 0 0 0 0 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 0 0 0 0) ((p l 1 0) -50 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))"), "{text}");
+        assert!(text.ends_with("((p r 1 g 0) 3 -37 0 0 180 0 (focus_point 0 0) (stamina 8000 1 1 130600)))"), "{text}");
+    }
+}

@@ -1,0 +1,467 @@
+//! The server's state between cycles and everything that arrives: the
+//! well-known ports (inits, reconnects, monitors, coaches) and each player's
+//! own socket (commands), executed the moment they are read.
+
+use super::init::{self, InitError, PlayerPortHello};
+use super::params::{self, ObservationLengths, ProtocolParams};
+use super::player::{self, Context, Replies, Slot, ViewWidth};
+use super::socket::{message_text, ClientSocket, Listener, MAX_MESSAGE};
+use super::{ServeConfig, ServeError, ServeReport, ServerPorts};
+use goalmine_core::{PlayMode, PlayerId, Side};
+use goalmine_engine::{RefereeCall, World};
+use goalmine_log::rcl::Sender;
+use goalmine_log::{Header, LogRecorder, RecordOptions};
+use std::io::Write;
+use std::net::SocketAddr;
+
+/// Messages every client gets at connection, built once.
+pub(crate) struct InitMessages {
+    pub server_param: Vec<u8>,
+    pub player_param: Vec<u8>,
+    /// `player_type` lines for v19 (v18 and v14-17 are built on demand).
+    pub player_types_v19: Vec<Vec<u8>>,
+}
+
+pub(crate) struct Stadium {
+    pub config: ServeConfig,
+    pub proto: ProtocolParams,
+    pub obs: ObservationLengths,
+    pub world: World,
+    pub slots: Vec<Slot>,
+    pub ports: ServerPorts,
+    player_port: Listener,
+    trainer_port: Listener,
+    olcoach_port: Listener,
+    pub init_msgs: InitMessages,
+    pub recorder: Option<LogRecorder>,
+    log_error: Option<std::io::Error>,
+    /// Referee calls of the step (or trainer action) being run.
+    pub calls: Vec<(u32, u32, RefereeCall)>,
+    /// Scratch buffers: a message being built, the NUL-terminated copy, a received datagram.
+    pub msg: Vec<u8>,
+    pub scratch: Vec<u8>,
+    recv_buf: Vec<u8>,
+    replies: Replies,
+    text_replies: Vec<Vec<u8>>,
+    pub missed_cycles: u64,
+    pub datagrams: u64,
+    /// Auto mode kicks off with fewer than the expected players after this.
+    pub connect_deadline: std::time::Instant,
+}
+
+impl Stadium {
+    pub fn new(mut config: ServeConfig) -> Result<Self, ServeError> {
+        let sp = &mut config.profile.server;
+        if let Some(h) = config.half_time {
+            sp.half_time = h;
+        }
+        sp.synch_mode = config.synch;
+        sp.fullstate_l = config.fullstate[0];
+        sp.fullstate_r = config.fullstate[1];
+        sp.auto_mode = config.auto;
+        if let Some(w) = config.kick_off_wait {
+            sp.kick_off_wait = i64::from(w);
+        }
+        let world = World::new(config.profile.clone(), config.seed)?;
+        let bind = |port: u16, what: &'static str| {
+            let addr = SocketAddr::new(config.host, port);
+            Listener::bind(addr).map_err(|source| ServeError::Bind { addr, what, source })
+        };
+        let player_port = bind(config.port, "player port")?;
+        let trainer_port = bind(config.coach_port, "trainer port")?;
+        let olcoach_port = bind(config.olcoach_port, "online coach port")?;
+        let local = |l: &Listener, what| l.local_addr().map_err(|source| ServeError::Io { what, source });
+        let ports = ServerPorts {
+            player: local(&player_port, "player port")?,
+            trainer: local(&trainer_port, "trainer port")?,
+            olcoach: local(&olcoach_port, "online coach port")?,
+        };
+        let proto = ProtocolParams {
+            port: i64::from(ports.player.port()),
+            coach_port: i64::from(ports.trainer.port()),
+            olcoach_port: i64::from(ports.olcoach.port()),
+            coach: config.coach_mode,
+            ..ProtocolParams::default()
+        };
+        let obs = ObservationLengths::v19();
+        let proto_connect_wait = proto.connect_wait.clamp(0, 1 << 20) as u32;
+        let mut player = world.profile.player.clone();
+        player.random_seed = config.seed as i64;
+        let init_msgs = InitMessages {
+            server_param: params::server_param_message(&world.profile.server, &proto, false),
+            player_param: params::player_param_message(&player),
+            player_types_v19: world.player_types.iter().map(|t| params::player_type_message(t, 19, &obs, &proto)).collect(),
+        };
+        let recorder = match &config.log_dir {
+            Some(dir) => {
+                let header = Header {
+                    server: world.profile.server.clone(),
+                    player,
+                    player_types: world.player_types.clone(),
+                    ..Default::default()
+                };
+                let mut opts = RecordOptions::new(dir.clone());
+                opts.start_unix_secs = config.log_start_unix_secs;
+                let rec = LogRecorder::create(opts, &header).map_err(|source| ServeError::Log { dir: dir.clone(), source })?;
+                Some(rec)
+            }
+            None => None,
+        };
+        Ok(Stadium {
+            slots: (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect(),
+            config,
+            proto,
+            obs,
+            world,
+            ports,
+            player_port,
+            trainer_port,
+            olcoach_port,
+            init_msgs,
+            recorder,
+            log_error: None,
+            calls: Vec::new(),
+            msg: Vec::with_capacity(MAX_MESSAGE),
+            scratch: Vec::with_capacity(MAX_MESSAGE),
+            recv_buf: vec![0; MAX_MESSAGE],
+            replies: Vec::new(),
+            text_replies: Vec::new(),
+            missed_cycles: 0,
+            datagrams: 0,
+            connect_deadline: std::time::Instant::now() + std::time::Duration::from_millis(50) * proto_connect_wait,
+        })
+    }
+
+    /// Runs a log write, keeping the first error for the end of the run.
+    pub fn log(&mut self, write: impl FnOnce(&mut LogRecorder) -> std::io::Result<()>) {
+        if self.log_error.is_none() {
+            if let Some(r) = self.recorder.as_mut() {
+                if let Err(e) = write(r) {
+                    self.log_error = Some(e);
+                }
+            }
+        }
+    }
+
+    fn log_text(&mut self, sender: Sender, text: &[u8]) {
+        let (t, s) = (self.world.time, self.world.stoppage);
+        let text = String::from_utf8_lossy(text);
+        self.log(|r| r.on_command_text(t, s, &sender, &text));
+    }
+
+    /// Auto mode: the players are in, or waited for long enough.
+    pub fn players_in(&self) -> bool {
+        self.connected() >= self.config.players_expected || std::time::Instant::now() >= self.connect_deadline
+    }
+
+    /// Players connected now.
+    pub fn connected(&self) -> usize {
+        self.slots.iter().filter(|s| s.socket.is_some() && self.world.players[s.id.index()].enabled).count()
+    }
+
+    /// Sends `msg` to player `i`; a failed send (the client is gone) drops it.
+    pub fn send_to_player(&mut self, i: usize, msg: &[u8]) {
+        let Some(sock) = self.slots[i].socket.as_ref() else { return };
+        if sock.send(msg, &mut self.scratch).is_err() {
+            self.drop_player(i);
+        }
+    }
+
+    /// Sends the message in `self.msg` to player `i`.
+    pub fn send_msg_to_player(&mut self, i: usize) {
+        let msg = std::mem::take(&mut self.msg);
+        self.send_to_player(i, &msg);
+        self.msg = msg;
+    }
+
+    /// Takes a player off the pitch (it keeps its slot), as after `(bye)`.
+    pub fn drop_player(&mut self, i: usize) {
+        self.slots[i].socket = None;
+        self.world.players[i].enabled = false;
+    }
+
+    /// Reads everything pending on every socket; returns the datagrams read.
+    pub fn receive_all(&mut self) -> Result<usize, ServeError> {
+        let mut n = 0;
+        for i in 0..22 {
+            while let Some(sock) = self.slots[i].socket.as_ref() {
+                let mut buf = std::mem::take(&mut self.recv_buf);
+                let got = sock.recv(&mut buf).map(|d| d.map(<[u8]>::len));
+                match got {
+                    Ok(Some(len)) => {
+                        self.player_datagram(i, &buf[..len]);
+                        n += 1;
+                    }
+                    Ok(None) => {
+                        self.recv_buf = buf;
+                        break;
+                    }
+                    Err(_) => self.drop_player(i),
+                }
+                self.recv_buf = buf;
+            }
+        }
+        loop {
+            let mut buf = std::mem::take(&mut self.recv_buf);
+            let got = self.player_port.recv(&mut buf).map_err(|source| ServeError::Io { what: "player port", source })?;
+            let Some((d, from)) = got else {
+                self.recv_buf = buf;
+                break;
+            };
+            let len = d.len();
+            self.player_port_datagram(&buf[..len], from);
+            self.recv_buf = buf;
+            n += 1;
+        }
+        for port in [PortKind::Trainer, PortKind::OnlineCoach] {
+            loop {
+                let listener = if port == PortKind::Trainer { &self.trainer_port } else { &self.olcoach_port };
+                let mut buf = std::mem::take(&mut self.recv_buf);
+                let got = listener.recv(&mut buf).map_err(|source| ServeError::Io { what: port.name(), source })?;
+                let Some((d, from)) = got else {
+                    self.recv_buf = buf;
+                    break;
+                };
+                let len = d.len();
+                self.coach_port_datagram(port, &buf[..len], from);
+                self.recv_buf = buf;
+                n += 1;
+            }
+        }
+        self.datagrams += n as u64;
+        Ok(n)
+    }
+
+    fn player_datagram(&mut self, i: usize, datagram: &[u8]) {
+        let (text, terminated) = message_text(datagram);
+        let version = self.slots[i].version;
+        if !terminated && version >= 8 {
+            self.send_to_player(i, b"(warning message_not_null_terminated)");
+        }
+        let team = self.world.team_names[self.slots[i].id.side.index()].clone();
+        self.log_text(Sender::Player { team, unum: self.slots[i].id.unum }, text);
+        let mut replies = std::mem::take(&mut self.replies);
+        let mut text_replies = std::mem::take(&mut self.text_replies);
+        replies.clear();
+        text_replies.clear();
+        let mut ctx = Context { world: &mut self.world, proto: &self.proto, text_replies: &mut text_replies };
+        let req = player::execute(&mut self.slots[i], text, &mut ctx, &mut replies);
+        for r in replies.iter() {
+            self.send_to_player(i, r.as_bytes());
+        }
+        for r in text_replies.iter() {
+            self.send_to_player(i, r);
+        }
+        self.replies = replies;
+        self.text_replies = text_replies;
+        if req.sense_body {
+            super::body::sense_body(&mut self.msg, &self.world, &self.slots[i]);
+            self.send_msg_to_player(i);
+        }
+        if req.bye {
+            self.drop_player(i);
+        }
+    }
+
+    fn player_port_datagram(&mut self, datagram: &[u8], from: SocketAddr) {
+        let (text, _) = message_text(datagram);
+        // A connected client that keeps writing to the well-known port.
+        if let Some(i) = self.slots.iter().position(|s| s.socket.as_ref().is_some_and(|k| k.peer() == from)) {
+            if self.slots[i].version >= 8 {
+                self.send_to_player(i, b"(error only_init_allowed_on_init_port)");
+                return;
+            }
+            self.player_datagram(i, datagram);
+            return;
+        }
+        let result = match init::parse_player_port(text) {
+            Ok(PlayerPortHello::Init { team, version, goalie }) => self.init_player(&team, version, goalie, from, text),
+            Ok(PlayerPortHello::Reconnect { team, unum }) => self.reconnect_player(&team, unum, from, text),
+            Ok(PlayerPortHello::Monitor { .. }) => Err(InitError::IllegalClientVersion),
+            Err(e) => Err(e),
+        };
+        if let Err(e) = result {
+            self.player_port.send_to(e.reply().as_bytes(), from, &mut self.scratch);
+        }
+    }
+
+    fn coach_port_datagram(&mut self, port: PortKind, datagram: &[u8], from: SocketAddr) {
+        let (text, _) = message_text(datagram);
+        let reply = match port {
+            PortKind::Trainer if !self.config.coach_mode => InitError::OfflineCoachWithoutCoachMode,
+            PortKind::Trainer => match init::parse_trainer_init(text) {
+                Some(Err(e)) => e,
+                _ => InitError::UnknownCommand,
+            },
+            PortKind::OnlineCoach => match init::parse_online_coach_init(text) {
+                Ok(hello) if !self.world.team_names.contains(&hello.team) => InitError::NoSuchTeam,
+                Ok(_) => InitError::UnknownCommand,
+                Err(e) => e,
+            },
+        };
+        let listener = if port == PortKind::Trainer { &self.trainer_port } else { &self.olcoach_port };
+        listener.send_to(reply.reply().as_bytes(), from, &mut self.scratch);
+    }
+
+    /// The side of `team`, claiming a free side for a new name.
+    fn claim_team(&mut self, team: &str) -> Result<Side, InitError> {
+        for side in [Side::Left, Side::Right] {
+            if self.world.team_names[side.index()] == team {
+                return Ok(side);
+            }
+        }
+        for side in [Side::Left, Side::Right] {
+            if self.world.team_names[side.index()].is_empty() {
+                self.world.team_names[side.index()] = team.to_string();
+                let names = self.world.team_names.clone().map(|n| (!n.is_empty()).then_some(n));
+                self.log(|r| {
+                    r.set_team_names(names);
+                    Ok(())
+                });
+                return Ok(side);
+            }
+        }
+        Err(InitError::NoMoreTeam)
+    }
+
+    fn init_player(&mut self, team: &str, version: f64, goalie: bool, from: SocketAddr, text: &[u8]) -> Result<(), InitError> {
+        let side = self.claim_team(team)?;
+        if !init::player_version_supported(version) {
+            return Err(InitError::NoMorePlayerOrGoalieOrIllegalVersion);
+        }
+        let base = side.index() * 11;
+        let team_slots = &self.slots[base..base + 11];
+        let has_goalie = team_slots.iter().any(|s| s.used && self.world.players[s.id.index()].goalie);
+        let Some(k) = team_slots.iter().position(|s| !s.used) else {
+            return Err(InitError::NoMorePlayerOrGoalieOrIllegalVersion);
+        };
+        if goalie && has_goalie {
+            return Err(InitError::NoMorePlayerOrGoalieOrIllegalVersion);
+        }
+        let i = base + k;
+        let socket = ClientSocket::open(self.ports.player, from).map_err(|_| InitError::ConnectionFailed)?;
+        let version = version as u32;
+        let visible_angle = self.world.profile.server.visible_angle;
+        let slot = &mut self.slots[i];
+        *slot = Slot::new(slot.id);
+        slot.socket = Some(socket);
+        slot.used = true;
+        slot.version = version;
+        slot.synch_see = version >= 18;
+        slot.view = ViewWidth::Normal;
+        self.world.connect(slot.id, goalie);
+        self.world.players[i].view_width = slot.cone(visible_angle);
+        let id = slot.id;
+        self.log_text(Sender::Player { team: team.to_string(), unum: id.unum }, text);
+        self.msg.clear();
+        let _ = write!(self.msg, "(init {} {} {})", side.letter(), id.unum, self.world.play_mode.name());
+        self.send_msg_to_player(i);
+        self.send_parameters(i);
+        if version >= 18 {
+            self.send_to_player(i, b"(ok synch_see)");
+        }
+        Ok(())
+    }
+
+    fn reconnect_player(&mut self, team: &str, unum: u8, from: SocketAddr, text: &[u8]) -> Result<(), InitError> {
+        if self.world.play_mode == PlayMode::PlayOn {
+            return Err(InitError::CannotReconnectWhilePlayOn);
+        }
+        let side = [Side::Left, Side::Right]
+            .into_iter()
+            .find(|s| self.world.team_names[s.index()] == team)
+            .ok_or(InitError::NoSuchTeamOrPlayer)?;
+        let id = PlayerId::new(side, unum);
+        let i = id.index();
+        if self.world.players[i].red_card {
+            return Err(InitError::RedCardedPlayer);
+        }
+        let socket = ClientSocket::open(self.ports.player, from).map_err(|_| InitError::ConnectionFailed)?;
+        let slot = &mut self.slots[i];
+        slot.socket = Some(socket);
+        if !slot.used {
+            slot.used = true;
+            self.world.connect(id, false);
+        }
+        self.world.players[i].enabled = true;
+        self.log_text(Sender::Player { team: team.to_string(), unum }, text);
+        self.msg.clear();
+        let _ = write!(self.msg, "(reconnect {} {})", side.letter(), self.world.play_mode.name());
+        self.send_msg_to_player(i);
+        self.send_parameters(i);
+        Ok(())
+    }
+
+    /// server_param, player_param, every player_type and the changed types.
+    fn send_parameters(&mut self, i: usize) {
+        let msgs = std::mem::replace(&mut self.init_msgs, InitMessages::empty());
+        self.send_to_player(i, &msgs.server_param);
+        self.send_to_player(i, &msgs.player_param);
+        let version = self.slots[i].version;
+        for (k, t) in self.world.player_types.clone().iter().enumerate() {
+            if version >= 19 {
+                self.send_to_player(i, &msgs.player_types_v19[k]);
+            } else {
+                let m = params::player_type_message(t, version, &self.obs, &self.proto);
+                self.send_to_player(i, &m);
+            }
+        }
+        self.init_msgs = msgs;
+        let me = self.slots[i].id;
+        for j in 0..22 {
+            let p = &self.world.players[j];
+            if p.enabled && p.player_type != 0 {
+                self.msg.clear();
+                if p.id.side == me.side {
+                    let _ = write!(self.msg, "(change_player_type {} {})", p.id.unum, p.player_type);
+                } else {
+                    let _ = write!(self.msg, "(change_player_type {})", p.id.unum);
+                }
+                self.send_msg_to_player(i);
+            }
+        }
+    }
+
+    /// Closes the logs and reports.
+    pub fn finish(mut self) -> Result<ServeReport, ServeError> {
+        let dir = self.config.log_dir.clone().unwrap_or_default();
+        if let Some(e) = self.log_error.take() {
+            return Err(ServeError::Log { dir, source: e });
+        }
+        let log = match self.recorder.take() {
+            Some(r) => Some(r.finish().map_err(|source| ServeError::Log { dir, source })?),
+            None => None,
+        };
+        Ok(ServeReport {
+            team_names: self.world.team_names.clone(),
+            score: self.world.score,
+            cycles: self.world.time,
+            steps: self.world.stats.steps,
+            finished: self.world.play_mode == PlayMode::TimeOver,
+            missed_cycles: self.missed_cycles,
+            datagrams: self.datagrams,
+            log,
+        })
+    }
+}
+
+impl InitMessages {
+    fn empty() -> Self {
+        InitMessages { server_param: Vec::new(), player_param: Vec::new(), player_types_v19: Vec::new() }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PortKind {
+    Trainer,
+    OnlineCoach,
+}
+
+impl PortKind {
+    fn name(self) -> &'static str {
+        match self {
+            PortKind::Trainer => "trainer port",
+            PortKind::OnlineCoach => "online coach port",
+        }
+    }
+}

@@ -1,0 +1,101 @@
+//! Synch mode: sense_body, (think), (done), the referee's play modes, fullstate.
+
+use crate::harness::{synch_config, Client, Running};
+use goalmine_net::server::ServeConfig;
+
+/// One synch cycle of a client: everything up to `(think)`, then the reply and `(done)`.
+fn cycle(c: &Client, commands: &str) -> Vec<String> {
+    let mut got = Vec::new();
+    loop {
+        let m = c.recv();
+        if m == "(think)" {
+            break;
+        }
+        got.push(m);
+    }
+    c.send(&format!("{commands}(done)"));
+    got
+}
+
+#[test]
+fn synch_cycles_kick_off_and_hear_the_referee() {
+    let config = ServeConfig { auto: true, kick_off_wait: Some(2), players_expected: 1, ..synch_config() };
+    let server = Running::start(config);
+    let mut c = Client::new(server.ports.player);
+    assert_eq!(c.init("(init A (version 19))"), "(init l 1 before_kick_off)");
+    let mut heard = Vec::new();
+    let mut times = Vec::new();
+    for k in 0..8 {
+        let msgs = cycle(&c, if k == 0 { "(move -10 0)" } else { "(dash 50)" });
+        for m in &msgs {
+            if let Some(rest) = m.strip_prefix("(sense_body ") {
+                times.push(rest.split(' ').next().unwrap().parse::<u32>().unwrap());
+            }
+            if m.starts_with("(hear ") {
+                heard.push(m.clone());
+            }
+        }
+    }
+    assert!(heard.contains(&"(hear 0 referee kick_off_l)".to_string()), "{heard:?}");
+    assert_eq!(times.first(), Some(&0));
+    assert!(times.windows(2).all(|w| w[1] >= w[0]) && *times.last().unwrap() >= 4, "{times:?}");
+    let report = server.stop();
+    assert!(report.steps >= 7 && report.missed_cycles == 0, "{report:?}");
+}
+
+#[test]
+fn auto_mode_plays_both_halves_writes_the_logs_and_quits() {
+    let dir = std::env::temp_dir().join(format!("goalmine-net-auto-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let config = ServeConfig {
+        auto: true,
+        kick_off_wait: Some(2),
+        players_expected: 2,
+        half_time: Some(2),
+        log_dir: Some(dir.clone()),
+        log_start_unix_secs: Some(1_797_190_595),
+        fullstate: [true, false],
+        ..synch_config()
+    };
+    let server = Running::start(config);
+    let mut a = Client::new(server.ports.player);
+    let mut b = Client::new(server.ports.player);
+    assert_eq!(a.init("(init Alpha (version 19))"), "(init l 1 before_kick_off)");
+    assert_eq!(b.init("(init Beta (version 19) (goalie))"), "(init r 1 before_kick_off)");
+    let mut fullstates = 0;
+    let mut heard = Vec::new();
+    // Both answer every think until the server has gone.
+    'outer: loop {
+        for (c, cmd) in [(&a, "(dash 80)"), (&b, "(turn 10)")] {
+            let mut msgs = Vec::new();
+            loop {
+                match c.recv_from() {
+                    Some((m, _)) if m == "(think)" => break,
+                    Some((m, _)) => msgs.push(m),
+                    None => {
+                        heard.extend(msgs.into_iter().filter(|m| m.starts_with("(hear")));
+                        break 'outer;
+                    }
+                }
+            }
+            fullstates += msgs.iter().filter(|m| m.starts_with("(fullstate")).count() * usize::from(std::ptr::eq(c, &a));
+            assert!(std::ptr::eq(c, &a) || msgs.iter().all(|m| !m.starts_with("(fullstate")), "no fullstate for the right side");
+            heard.extend(msgs.into_iter().filter(|m| m.starts_with("(hear")));
+            c.send(&format!("{cmd}(done)"));
+        }
+    }
+    let report = server.join();
+    assert!(report.finished && report.cycles == 40, "{report:?}");
+    assert!(fullstates > 40);
+    for h in ["(hear 0 referee kick_off_l)", "(hear 20 referee half_time)", "(hear 20 referee kick_off_r)", "(hear 40 referee time_up)"] {
+        assert!(heard.iter().any(|m| m == h), "{h} in {heard:?}");
+    }
+    let files = report.log.expect("logs");
+    let rcg = goalmine_log::read_rcg(&files.rcg).expect("the rcg reads back");
+    assert_eq!(rcg.frames.last().map(|f| f.time), Some(40));
+    let rcl = goalmine_log::read_rcl(files.rcl.as_ref().unwrap()).expect("the rcl reads back");
+    let calls: Vec<&str> = rcl.referee_calls().map(|(_, _, m)| m).collect();
+    assert_eq!(calls.first(), Some(&"kick_off_l"));
+    assert!(rcl.entries.iter().any(|e| e.body_command().is_some_and(|(team, unum, _)| team == "Alpha" && unum == 1)));
+    let _ = std::fs::remove_dir_all(&dir);
+}
