@@ -9,8 +9,8 @@ use goalmine_core::{PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{Observation, World};
 use goalmine_mining::{normal_cdf, shot_features, ShotContext, FEATURE_NAMES};
 use goalmine_team::{
-    goal_targets, load_bound_model, paper_view, policy_from_str, KokOptions, KokPolicy, PaperOptions, PaperPolicy, PolicySource, PolicySpec, ShootPolicy,
-    SigmaChoice,
+    goal_targets, load_bound_model, paper_view, policy_from_str, preset, preset_names, KokOptions, KokPolicy, PaperOptions, PaperPolicy, PolicySource,
+    PolicySpec, ShootPolicy, SigmaChoice,
 };
 use std::path::{Path, PathBuf};
 
@@ -277,6 +277,14 @@ fn policies_parse_with_options_and_defaults() {
     let spec = policy_from_str("kok:lda.json?threshold=0.3").unwrap();
     let back: PolicySpec = serde_json::from_str(&serde_json::to_string(&spec).unwrap()).unwrap();
     assert_eq!(back, spec);
+}
+
+#[test]
+fn a_policy_without_options_is_the_mid_presets() {
+    assert_eq!(preset("mid").unwrap().shoot, policy_from_str("naive").unwrap());
+    assert_eq!(preset("mid_reach").unwrap().shoot, policy_from_str("reach").unwrap());
+    assert_eq!(preset_names(), ["novice", "weak", "club", "mid", "mid_reach", "strong", "elite"]);
+    assert!(preset("nobody").is_none());
 }
 
 #[test]

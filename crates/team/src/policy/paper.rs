@@ -10,7 +10,7 @@
 //! fact: the policy does not re-implement eqs. 6-8).
 
 use crate::kick::{self, KickState};
-use crate::policy::{PolicyError, ShootPolicy, ShotPlan};
+use super::{PolicyError, ShootPolicy, ShotPlan};
 use goalmine_core::{pitch, PlayerId, Profile, ServerParams, Vec2};
 use goalmine_engine::Observation;
 use goalmine_mining::{shot_features_for_kicks, Features, ShotContext, SigmaModel, FEATURE_NAMES, N_FEATURES};

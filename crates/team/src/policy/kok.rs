@@ -16,8 +16,8 @@
 //! is "the ball passed the goalie" (a goal, or a shot wide of the posts), not
 //! "goal", so the product does not count the chance of missing wide twice.
 
-use crate::policy::{PolicyError, ShootPolicy, ShotPlan};
-use crate::policy_paper::{check_probability, check_scan_options, check_width, load_bound_model, ShotDecision, SigmaChoice, SigmaResolver, TargetScan};
+use super::{PolicyError, ShootPolicy, ShotPlan};
+use super::paper::{check_probability, check_scan_options, check_width, load_bound_model, ShotDecision, SigmaChoice, SigmaResolver, TargetScan};
 use goalmine_mining::SigmaModel;
 use goalmine_core::{PlayerId, Vec2};
 use goalmine_engine::Observation;

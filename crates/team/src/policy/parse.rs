@@ -1,10 +1,6 @@
-//! Shoot policies named on a command line (`paper:mlp.json?p_min=0.6`) and
-//! built many times from one load of their model file.
+//! Shoot policies named on a command line: `paper:mlp.json?p_min=0.6`.
 
-use crate::policy::{NaivePolicy, PolicyError, ReachPolicy, ShootPolicy};
-use crate::policy_kok::{KokOptions, KokPolicy};
-use crate::policy_paper::{PaperOptions, PaperPolicy, SigmaChoice};
-use crate::preset::PolicySpec;
+use super::{KokOptions, PaperOptions, PolicyError, PolicySpec, SigmaChoice};
 use std::path::PathBuf;
 
 /// The policy names [`policy_from_str`] knows.
@@ -13,14 +9,14 @@ pub const POLICY_NAMES: [&str; 4] = ["naive", "reach", "paper", "kok"];
 /// Parses a policy: `naive`, `reach`, `paper:PATH` or `kok:PATH`, each with
 /// optional `?key=value&key=value` options:
 ///
-/// * `naive?max_distance=28` (default 28 m, the `mid` preset's);
-/// * `reach?targets=9&max_distance=25&safety=-3` (defaults: the `mid_reach` preset's);
+/// * `naive?max_distance=28` (defaults: [`PolicySpec::NAIVE`]);
+/// * `reach?targets=9&max_distance=25&safety=-3` (defaults: [`PolicySpec::REACH`]);
 /// * `paper:PATH?points=15&p_min=0.7&score_min=0.5&sigma=kok|refit&max_distance=35`
 ///   (defaults: [`PaperOptions::default`], the paper's);
 /// * `kok:PATH?points=15&threshold=0.5&sigma=kok|refit&max_distance=35`
 ///   (defaults: [`KokOptions::default`]).
 ///
-/// The model file is not read here (see [`PolicySource::new`]). Errors name
+/// The model file is not read here (see [`PolicySource::new`](super::PolicySource::new)). Errors name
 /// the problem: an unknown policy or option (listing the valid ones), a
 /// missing model path, a value that is not a number or out of range.
 pub fn policy_from_str(text: &str) -> Result<PolicySpec, PolicyError> {
@@ -49,7 +45,7 @@ pub fn policy_from_str(text: &str) -> Result<PolicySpec, PolicyError> {
     let spec = match kind {
         "naive" => {
             no_path(path)?;
-            let mut max_distance = 28.0;
+            let PolicySpec::Naive { mut max_distance } = PolicySpec::NAIVE else { unreachable!("NAIVE is a naive spec") };
             for (k, v) in &options {
                 match *k {
                     "max_distance" => max_distance = number(text, k, v)?,
@@ -60,7 +56,7 @@ pub fn policy_from_str(text: &str) -> Result<PolicySpec, PolicyError> {
         }
         "reach" => {
             no_path(path)?;
-            let (mut targets, mut max_distance, mut safety) = (9usize, 25.0, -3.0);
+            let PolicySpec::Reach { mut targets, mut max_distance, mut safety } = PolicySpec::REACH else { unreachable!("REACH is a reach spec") };
             for (k, v) in &options {
                 match *k {
                     "targets" => targets = count(text, k, v)?,
@@ -151,79 +147,5 @@ fn sigma(text: &str, v: &str) -> Result<SigmaChoice, PolicyError> {
         "kok" => Ok(SigmaChoice::Kok),
         "refit" => Ok(SigmaChoice::Refit),
         _ => Err(PolicyError(format!("policy {text:?}: option sigma must be kok or refit, got {v:?}"))),
-    }
-}
-
-/// A ready policy prototype: built (model file loaded, bound, checked) once.
-#[derive(Debug, Clone)]
-enum Prototype {
-    Naive(NaivePolicy),
-    Reach(ReachPolicy),
-    Paper(PaperPolicy),
-    Kok(KokPolicy),
-}
-
-/// A shoot policy that can be instantiated for many matches: the model file
-/// of a `paper` or `kok` spec is loaded once, and every [`PolicySource::build`]
-/// shares it (`Arc<BoundModel>`; scoring is read-only).
-#[derive(Debug, Clone)]
-pub struct PolicySource {
-    spec: PolicySpec,
-    proto: Prototype,
-}
-
-impl PolicySource {
-    /// Checks the spec and loads its model file; the error names the file
-    /// and what is wrong with it (unreadable, not a model, features that are
-    /// not shot variables, not an LDA for `kok`).
-    pub fn new(spec: PolicySpec) -> Result<Self, PolicyError> {
-        let proto = match &spec {
-            PolicySpec::Naive { max_distance } => {
-                if !(max_distance.is_finite() && *max_distance > 0.0) {
-                    return Err(PolicyError(format!("naive policy: max_distance must be a positive number, got {max_distance}")));
-                }
-                Prototype::Naive(NaivePolicy { max_distance: *max_distance })
-            }
-            PolicySpec::Reach { targets, max_distance, safety } => {
-                if *targets == 0 || !max_distance.is_finite() || !safety.is_finite() {
-                    return Err(PolicyError(format!(
-                        "reach policy: targets must be >= 1 and distances finite, got targets={targets}, max_distance={max_distance}, safety={safety}"
-                    )));
-                }
-                Prototype::Reach(ReachPolicy::new(*targets, *max_distance, *safety))
-            }
-            PolicySpec::Paper { model, options } => Prototype::Paper(PaperPolicy::from_file(model, *options)?),
-            PolicySpec::Kok { model, options } => Prototype::Kok(KokPolicy::from_file(model, *options)?),
-        };
-        Ok(PolicySource { spec, proto })
-    }
-
-    /// [`policy_from_str`] then [`PolicySource::new`].
-    pub fn parse(text: &str) -> Result<Self, PolicyError> {
-        PolicySource::new(policy_from_str(text)?)
-    }
-
-    pub fn spec(&self) -> &PolicySpec {
-        &self.spec
-    }
-
-    /// `naive`, `reach`, `paper` or `kok`.
-    pub fn name(&self) -> &'static str {
-        match self.spec {
-            PolicySpec::Naive { .. } => "naive",
-            PolicySpec::Reach { .. } => "reach",
-            PolicySpec::Paper { .. } => "paper",
-            PolicySpec::Kok { .. } => "kok",
-        }
-    }
-
-    /// A fresh policy for one team of one match (cheap: no file is read).
-    pub fn build(&self) -> Box<dyn ShootPolicy> {
-        match &self.proto {
-            Prototype::Naive(p) => Box::new(p.clone()),
-            Prototype::Reach(p) => Box::new(p.clone()),
-            Prototype::Paper(p) => Box::new(p.clone()),
-            Prototype::Kok(p) => Box::new(p.clone()),
-        }
     }
 }

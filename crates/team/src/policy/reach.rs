@@ -1,45 +1,11 @@
-//! The shoot-policy interface and the two policies every team can use
-//! without a model: `naive` and `reach`.
+//! The HELIOS-style reach policy: shoot at the target across the mouth that
+//! neither the goalie nor a defender reaches in time.
 
+use super::{attacked_goal, post_inset, ShootPolicy, ShotPlan};
 use crate::kick::{self, KickState};
 use crate::reach::{Mover, ReachModel, MAX_CYCLES};
 use goalmine_core::{kinematics, pitch, PlayerId, PlayerState, Vec2};
 use goalmine_engine::Observation;
-
-/// Where to send the ball and how fast (speed of the ball just after the kick, m/cycle).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ShotPlan {
-    /// A point on (or behind) the goal line, in server coordinates.
-    pub target: Vec2,
-    pub speed: f64,
-}
-
-/// Decides whether and where to shoot. Called by a player whenever the
-/// ball is kickable for it (`obs.me` is the shooter, `shooter` repeats it
-/// for clarity). Policies must not keep match-dependent hidden state that a
-/// client could not have; they may keep caches.
-pub trait ShootPolicy: Send {
-    /// Short name used in reports (`naive`, `reach`, `paper`, `kok`).
-    fn name(&self) -> &str;
-    fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan>;
-}
-
-/// A policy that cannot be built (bad parameters, a model file that does not fit).
-#[derive(Debug, Clone, PartialEq)]
-pub struct PolicyError(pub String);
-
-impl std::fmt::Display for PolicyError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-impl std::error::Error for PolicyError {}
-
-/// How far inside a post a shot aims (m): the ball's radius plus room for
-/// the kick noise, which grows with the distance.
-fn post_inset(goal_half_width: f64, distance: f64) -> f64 {
-    (0.5 + 0.02 * distance).min(goal_half_width * 0.5)
-}
 
 /// A candidate shot: from `ball` along unit `e` at `speed`, reaching the
 /// goal line after `n` cycles, kicked `delay` cycles from now.
@@ -54,42 +20,6 @@ struct ShotLine {
 
 /// Slack (cycles) beyond which a target counts as wide open.
 const SLACK_CAP: f64 = 6.0;
-
-/// The centre of the goal `shooter` attacks.
-fn attacked_goal(shooter: PlayerId) -> Vec2 {
-    Vec2::new(shooter.side.sign() * pitch::HALF_LENGTH, 0.0)
-}
-
-/// Shoots when within `max_distance` of the goal centre, at the corner farther
-/// from the goalie, at full speed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct NaivePolicy {
-    pub max_distance: f64,
-}
-
-impl ShootPolicy for NaivePolicy {
-    fn name(&self) -> &str {
-        "naive"
-    }
-
-    fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan> {
-        let frame = obs.frame;
-        let sp = &obs.profile.server;
-        let goal = attacked_goal(shooter);
-        let ball = frame.ball.pos;
-        let distance = ball.dist(goal);
-        if distance > self.max_distance {
-            return None;
-        }
-        let hw = sp.goal_half_width();
-        let y = hw - post_inset(hw, distance);
-        let (left, right) = (Vec2::new(goal.x, -y), Vec2::new(goal.x, y));
-        // The corner farther from the goalie; without a goalie, the far post.
-        let reference = frame.goalie(shooter.side.opponent()).map_or(Vec2::new(goal.x, ball.y), |g| g.pos);
-        let target = if reference.dist(left) >= reference.dist(right) { left } else { right };
-        Some(ShotPlan { target, speed: sp.ball_speed_max })
-    }
-}
 
 /// HELIOS-style: candidate targets across the mouth and kick speeds; shoots at
 /// the best target neither goalie nor defenders reach in time.
