@@ -1,0 +1,76 @@
+"""The typer application, its command groups, the two consoles and the error boundary.
+
+Every command module registers itself on these objects; :mod:`goalmine.cli` imports them all.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TypeVar
+
+import typer
+from rich.console import Console
+
+from goalmine import _core
+from goalmine.errors import GoalmineError
+
+app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D.", no_args_is_help=True,
+                  add_completion=False, pretty_exceptions_enable=False)
+physics_app = typer.Typer(help="Physics reports from goalmine's rcssserver-faithful engine.", no_args_is_help=True)
+app.add_typer(physics_app, name="physics")
+bench_app = typer.Typer(help="Benchmarks of the engine's teams against physical bounds.", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
+log_app = typer.Typer(help="Read rcssserver logs (.rcg any version, .rcl; gzip or not).", no_args_is_help=True)
+app.add_typer(log_app, name="log")
+
+out = Console()
+err = Console(stderr=True)
+T = TypeVar("T")
+
+#: The help text of every ``--profile`` option.
+PROFILE_HELP = f"Parameter profile: {', '.join(_core.profile_names())}."
+
+
+def run(fn: Callable[[], T]) -> T:
+    """Runs ``fn``; a goalmine error becomes a one-line message and exit code 2."""
+    try:
+        return fn()
+    except GoalmineError as e:
+        err.print(f"[bold red]error[/] ({e.kind}): {e}", highlight=False)
+        raise typer.Exit(code=2) from None
+    except OSError as e:  # an output directory that cannot be written, a full disk: no traceback
+        err.print(f"[bold red]error[/] (os_error): {os_error_text(e)}", highlight=False)
+        raise typer.Exit(code=2) from None
+
+
+def os_error_text(e: OSError) -> str:
+    where = f" ({e.filename})" if e.filename else ""
+    return f"{e.strerror or e}{where}"
+
+
+def comma_list(text: str) -> list[str]:
+    """The non-empty, stripped items of a comma-separated option."""
+    return [t.strip() for t in text.split(",") if t.strip()]
+
+
+def workers_or_default(workers: int | None) -> int:
+    """``--workers``, or every core when it is not given."""
+    from goalmine import play
+
+    return play.default_workers() if workers is None else workers
+
+
+@app.command()
+def version() -> None:
+    """Print goalmine's version and how the Rust core was built."""
+    out.print(f"goalmine {_core.__version__} ({_core.build_profile()} build)", highlight=False)
+
+
+def main() -> None:
+    """Entry point of the ``goalmine`` console script: an OS error (an output path that cannot
+    be written, a full disk) is a one-line message and exit code 2, not a traceback."""
+    try:
+        app()
+    except OSError as e:
+        err.print(f"[bold red]error[/] (os_error): {os_error_text(e)}", highlight=False)
+        raise SystemExit(2) from None
