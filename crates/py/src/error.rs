@@ -4,6 +4,7 @@
 use goalmine_core::ParamError;
 use goalmine_engine::EngineError;
 use goalmine_log::LogError;
+use goalmine_net::server::ServeError;
 use goalmine_play::MatchError;
 use goalmine_replay::ReplayError;
 use pyo3::exceptions::PyRuntimeError;
@@ -26,6 +27,17 @@ pub enum Error {
     Match(MatchError),
     /// A replay whose logs do not belong together, or that was stopped.
     Replay(ReplayError),
+    /// `goalmine serve` could not listen or write its logs.
+    Serve(ServeError),
+}
+
+impl From<ServeError> for Error {
+    fn from(e: ServeError) -> Self {
+        match e {
+            ServeError::Param(p) => Error::Param(p),
+            other => Error::Serve(other),
+        }
+    }
 }
 
 impl From<ReplayError> for Error {
@@ -114,6 +126,8 @@ impl Error {
             Error::Replay(e @ ReplayError::UnknownParameter { .. }) => ("ParamError", e.kind(), e.to_string()),
             Error::Replay(e @ ReplayError::Cancelled) => ("EngineError", e.kind(), e.to_string()),
             Error::Replay(e) => ("LogError", e.kind(), e.to_string()),
+            Error::Serve(e @ ServeError::Log { .. }) => ("LogFileError", e.kind(), e.to_string()),
+            Error::Serve(e) => ("EngineError", e.kind(), e.to_string()),
         }
     }
 }

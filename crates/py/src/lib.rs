@@ -16,6 +16,7 @@ mod logs;
 mod play;
 mod mining;
 mod replay;
+mod serve;
 mod view;
 
 use goalmine_core::{Profile, ServerParams};
@@ -133,6 +134,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(logs::log_info, m)?)?;
     m.add_function(wrap_pyfunction!(play::presets, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_match, m)?)?;
+    m.add_function(wrap_pyfunction!(serve::serve, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament_shots, m)?)?;
     m.add_function(wrap_pyfunction!(play::bench_goalie, m)?)?;

@@ -153,6 +153,9 @@ impl Iterator for ClientCommands<'_> {
         }
         let r = match next_group(self.text, &mut self.pos)? {
             Err(at) => Err(CommandError { offset: at, expected: "a balanced `(command ...)`" }),
+            Ok((start, g)) if !numbers_well_formed(g) => {
+                Err(CommandError { offset: start + 1, expected: "numbers as rcssserver reads them (`1`, `-0.5`, `.5`, `1e3`)" })
+            }
             Ok((start, g)) => match command(g) {
                 Err(e) => Err(CommandError { offset: start + 1 + e.pos, expected: e.expected }),
                 Ok(c) if !is_finite(&c) => Err(CommandError { offset: start + 1, expected: "finite numbers" }),
@@ -162,6 +165,49 @@ impl Iterator for ClientCommands<'_> {
         self.failed = r.is_err();
         Some(r)
     }
+}
+
+/// Every token made only of number characters (`0-9 + - . e E`) outside
+/// quotes is a number of rcssserver's lexer: `[+-]?(D+|D*.D+)([eE][+-]?D+)?`
+/// (so `1.` and `1e` are not).
+fn numbers_well_formed(g: &[u8]) -> bool {
+    let mut in_q = false;
+    let mut start = None;
+    for (k, &c) in g.iter().enumerate().chain(std::iter::once((g.len(), &b' '))) {
+        if c == b'"' {
+            in_q = !in_q;
+        }
+        let numeric = !in_q && (c.is_ascii_digit() || matches!(c, b'+' | b'-' | b'.' | b'e' | b'E'));
+        match (numeric, start) {
+            (true, None) => start = Some(k),
+            (false, Some(s0)) => {
+                start = None;
+                let tok = &g[s0..k];
+                let word_char = |b: &u8| b.is_ascii_alphanumeric() || *b == b'_';
+                let glued = g.get(k).is_some_and(word_char) || (s0 > 0 && word_char(&g[s0 - 1]));
+                if !glued && tok.iter().any(u8::is_ascii_digit) && !is_protocol_number(tok) {
+                    return false;
+                }
+            }
+            _ => {}
+        }
+    }
+    true
+}
+
+fn is_protocol_number(t: &[u8]) -> bool {
+    let t = t.strip_prefix(b"+").or_else(|| t.strip_prefix(b"-")).unwrap_or(t);
+    let (mant, exp) = match t.iter().position(|c| matches!(c, b'e' | b'E')) {
+        Some(p) => (&t[..p], Some(&t[p + 1..])),
+        None => (t, None),
+    };
+    let digits = |s: &[u8]| !s.is_empty() && s.iter().all(u8::is_ascii_digit);
+    let mant_ok = match mant.iter().position(|&c| c == b'.') {
+        Some(p) => digits(&mant[p + 1..]) && (p == 0 || digits(&mant[..p])),
+        None => digits(mant),
+    };
+    let exp_ok = exp.is_none_or(|e| digits(e.strip_prefix(b"+").or_else(|| e.strip_prefix(b"-")).unwrap_or(e)));
+    mant_ok && exp_ok
 }
 
 fn is_finite(c: &Command) -> bool {
@@ -343,6 +389,12 @@ mod tests {
         let got: Vec<_> = client_commands(b"(dash 10) x").collect();
         assert_eq!(got[1], Err(CommandError { offset: 10, expected: "a balanced `(command ...)`" }));
         assert!(client_commands(b"(dash 10").next().unwrap().is_err());
+        for bad in [&b"(dash 1.)"[..], b"(dash 1e)", b"(turn --3)", b"(kick 1.2.3 0)"] {
+            assert!(client_commands(bad).next().unwrap().is_err(), "{}", String::from_utf8_lossy(bad));
+        }
+        for good in [&b"(dash .5)"[..], b"(dash -.5 1e1)", b"(turn +2.5E-3)", b"(say \"1.\")", b"(attentionto our 4)", b"(ear (on r2d2 p))"] {
+            assert!(client_commands(good).next().unwrap().is_ok(), "{}", String::from_utf8_lossy(good));
+        }
         assert_eq!(client_commands(b" \0").count(), 0);
     }
 }

@@ -175,7 +175,9 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
     st.calls.clear();
 }
 
-/// Each connected player's sensors for the state the last step left.
+/// Each connected player's sensors for the state the last step left:
+/// sense_body, fullstate, what it hears, then its synchronous see; then one
+/// cycle's worth of the asynchronous visual timer.
 fn sense(st: &mut Stadium) {
     for i in 0..22 {
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
@@ -186,6 +188,44 @@ fn sense(st: &mut Stadium) {
         if st.config.fullstate_for(st.slots[i].id.side) {
             body::fullstate(&mut st.msg, &st.world, &st.slots, i);
             st.send_msg_to_player(i);
+        }
+        if st.slots[i].synch_see {
+            let slot = &mut st.slots[i];
+            slot.see_counter += 1;
+            if slot.see_counter >= slot.view.synch_interval() {
+                slot.see_counter = 0;
+                send_see(st, i);
+            }
+        }
+    }
+    // The asynchronous timer ticks every send_step / 4 (37.5 ms): 2 or 3 times a cycle.
+    let tick = (st.proto.send_step.max(4) as u64 * 2) / 4;
+    let before = st.visual_clock / tick;
+    st.visual_clock += st.world.profile.server.simulator_step.max(1) as u64 * 2;
+    for _ in before..st.visual_clock / tick {
+        async_visual(st);
+    }
+}
+
+fn send_see(st: &mut Stadium, i: usize) {
+    super::see::see(&mut st.msg, &st.world, &st.slots, i, &st.landmarks, &st.obs, &mut st.sensor_rng);
+    st.send_msg_to_player(i);
+}
+
+/// One tick of the asynchronous visual timer: a see every 2/4/8 ticks
+/// (narrow/normal/wide, high quality; half that in low quality).
+fn async_visual(st: &mut Stadium) {
+    for i in 0..22 {
+        let slot = &mut st.slots[i];
+        if slot.synch_see || slot.socket.is_none() || !st.world.players[i].enabled {
+            continue;
+        }
+        let ticks = 2u32 << (slot.view.synch_interval() - 1).min(2);
+        let ticks = if st.world.players[i].view_quality == goalmine_core::ViewQuality::Low { ticks / 2 } else { ticks };
+        slot.see_counter += 1;
+        if slot.see_counter >= ticks {
+            slot.see_counter = 0;
+            send_see(st, i);
         }
     }
 }

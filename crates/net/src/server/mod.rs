@@ -6,6 +6,7 @@
 //! * [`init`]: `init`, `reconnect`, `dispinit` and their error replies;
 //! * [`player`]: a player slot and the execution of its commands;
 //! * [`body`]: `sense_body` and `fullstate`;
+//! * [`see`]: the visual sensor;
 //! * the cycle: [`stadium`] (clients, receiving) and `cycle` (timing,
 //!   synch mode, the step, the sensors, the logs).
 
@@ -14,6 +15,7 @@ mod cycle;
 pub mod init;
 pub mod params;
 pub mod player;
+pub mod see;
 pub mod socket;
 mod stadium;
 

@@ -7,7 +7,8 @@ use super::params::{self, ObservationLengths, ProtocolParams};
 use super::player::{self, Context, Replies, Slot, ViewWidth};
 use super::socket::{message_text, ClientSocket, Listener, MAX_MESSAGE};
 use super::{ServeConfig, ServeError, ServeReport, ServerPorts};
-use goalmine_core::{PlayMode, PlayerId, Side};
+use goalmine_core::{PlayMode, PlayerId, Rng, Side};
+use super::see::{self, Landmark};
 use goalmine_engine::{RefereeCall, World};
 use goalmine_log::rcl::Sender;
 use goalmine_log::{Header, LogRecorder, RecordOptions};
@@ -45,6 +46,13 @@ pub(crate) struct Stadium {
     text_replies: Vec<Vec<u8>>,
     pub missed_cycles: u64,
     pub datagrams: u64,
+    /// The 55 flags and goals.
+    pub landmarks: Vec<Landmark>,
+    /// The sensors' own generator (what see drops, point noise, audio order),
+    /// apart from the world's so that the match does not depend on who looks.
+    pub sensor_rng: Rng,
+    /// Logical time of the asynchronous visual timer, in half milliseconds.
+    pub visual_clock: u64,
     /// Auto mode kicks off with fewer than the expected players after this.
     pub connect_deadline: std::time::Instant,
 }
@@ -107,6 +115,8 @@ impl Stadium {
             }
             None => None,
         };
+        let landmarks = see::landmarks(&world.profile.server);
+        let sensor_rng = Rng::new(config.seed).fork(0x7365_6e73_6f72);
         Ok(Stadium {
             slots: (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect(),
             config,
@@ -128,6 +138,9 @@ impl Stadium {
             text_replies: Vec::new(),
             missed_cycles: 0,
             datagrams: 0,
+            landmarks,
+            sensor_rng,
+            visual_clock: 0,
             connect_deadline: std::time::Instant::now() + std::time::Duration::from_millis(50) * proto_connect_wait,
         })
     }

@@ -1,5 +1,7 @@
 //! goalmine serve over loopback UDP, spoken to by small raw clients.
 
-mod harness;
+mod bad_input;
+mod fuzz;
 mod handshake;
+mod harness;
 mod synch;

@@ -1,0 +1,376 @@
+//! The visual sensor `see` (rcss-protocol.md 5): what a player sees in its
+//! view cone, quantised as rcssserver 19 quantises it, with team, number and
+//! velocity dropped with distance.
+
+use super::params::ObservationLengths;
+use super::player::Slot;
+use goalmine_core::params::push_float;
+use goalmine_core::{math, normalize_angle, pitch, Rng, ServerParams, Vec2, ViewQuality};
+use goalmine_engine::World;
+use std::f64::consts::PI;
+use std::io::Write;
+
+/// `EPS` of rcssserver's log quantisation.
+const EPS: f64 = 1e-10;
+
+/// A flag or a goal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Landmark {
+    /// As sent: `f r t`, `g l`.
+    pub name: &'static str,
+    pub pos: Vec2,
+    pub goal: bool,
+}
+
+/// The 55 landmarks in the order of rcssserver's default landmark table.
+pub fn landmarks(sp: &ServerParams) -> Vec<Landmark> {
+    let (hl, hw, gy) = (pitch::HALF_LENGTH, pitch::HALF_WIDTH, sp.goal_width / 2.0);
+    let (ox, oy) = (hl + pitch::MARGIN, hw + pitch::MARGIN);
+    let pen_x = hl - pitch::PENALTY_AREA_LENGTH;
+    let pen_y = pitch::PENALTY_AREA_WIDTH / 2.0;
+    let mut v: Vec<(&'static str, f64, f64)> = vec![
+        ("f c", 0.0, 0.0),
+        ("f c t", 0.0, -hw),
+        ("f c b", 0.0, hw),
+        ("f r t", hl, -hw),
+        ("f r b", hl, hw),
+        ("f l t", -hl, -hw),
+        ("f l b", -hl, hw),
+        ("f g r b", hl, gy),
+        ("g r", hl, 0.0),
+        ("f g r t", hl, -gy),
+        ("f g l b", -hl, gy),
+        ("g l", -hl, 0.0),
+        ("f g l t", -hl, -gy),
+        ("f p r b", pen_x, pen_y),
+        ("f p r c", pen_x, 0.0),
+        ("f p r t", pen_x, -pen_y),
+        ("f p l b", -pen_x, pen_y),
+        ("f p l c", -pen_x, 0.0),
+        ("f p l t", -pen_x, -pen_y),
+        ("f t 0", 0.0, -oy),
+    ];
+    const TOP_R: [&str; 5] = ["f t r 10", "f t r 20", "f t r 30", "f t r 40", "f t r 50"];
+    const TOP_L: [&str; 5] = ["f t l 10", "f t l 20", "f t l 30", "f t l 40", "f t l 50"];
+    const BOT_R: [&str; 5] = ["f b r 10", "f b r 20", "f b r 30", "f b r 40", "f b r 50"];
+    const BOT_L: [&str; 5] = ["f b l 10", "f b l 20", "f b l 30", "f b l 40", "f b l 50"];
+    const RIGHT_T: [&str; 3] = ["f r t 10", "f r t 20", "f r t 30"];
+    const RIGHT_B: [&str; 3] = ["f r b 10", "f r b 20", "f r b 30"];
+    const LEFT_T: [&str; 3] = ["f l t 10", "f l t 20", "f l t 30"];
+    const LEFT_B: [&str; 3] = ["f l b 10", "f l b 20", "f l b 30"];
+    let tens = |k: usize| 10.0 * (k + 1) as f64;
+    v.extend(TOP_R.iter().enumerate().map(|(k, n)| (*n, tens(k), -oy)));
+    v.extend(TOP_L.iter().enumerate().map(|(k, n)| (*n, -tens(k), -oy)));
+    v.push(("f b 0", 0.0, oy));
+    v.extend(BOT_R.iter().enumerate().map(|(k, n)| (*n, tens(k), oy)));
+    v.extend(BOT_L.iter().enumerate().map(|(k, n)| (*n, -tens(k), oy)));
+    v.push(("f r 0", ox, 0.0));
+    v.extend(RIGHT_T.iter().enumerate().map(|(k, n)| (*n, ox, -tens(k))));
+    v.extend(RIGHT_B.iter().enumerate().map(|(k, n)| (*n, ox, tens(k))));
+    v.push(("f l 0", -ox, 0.0));
+    v.extend(LEFT_T.iter().enumerate().map(|(k, n)| (*n, -ox, -tens(k))));
+    v.extend(LEFT_B.iter().enumerate().map(|(k, n)| (*n, -ox, tens(k))));
+    v.into_iter().map(|(name, x, y)| Landmark { name, pos: Vec2::new(x, y), goal: name.starts_with('g') }).collect()
+}
+
+/// `exp(rint(ln(x + EPS) / q) * q)`: rcssserver's quantisation in log space.
+pub fn qlog(x: f64, q: f64) -> f64 {
+    math::exp((math::ln(x + EPS) / q).round_ties_even() * q)
+}
+
+/// `rint(v / step) * step`.
+fn quantize(v: f64, step: f64) -> f64 {
+    (v / step).round_ties_even() * step
+}
+
+/// The distance a player sees (rcss-protocol.md 5.4): `d` the exact distance,
+/// `f` the object's distance to the focus point, `q` the quantise step.
+pub fn seen_distance(d: f64, f: f64, q: f64) -> f64 {
+    let seen = (d - ((f - qlog(f, q)) + (d - qlog(d, q))) / 2.0).max(0.0);
+    quantize(seen, 0.1)
+}
+
+/// `decide(p)`: yes for p >= 1, no for p <= 0 (or undefined), else a draw.
+fn decide(p: f64, rng: &mut Rng) -> bool {
+    if p >= 1.0 {
+        true
+    } else if p > 0.0 {
+        rng.unit() < p
+    } else {
+        false
+    }
+}
+
+/// The chance of dropping a detail at quantised distance `dist`.
+fn drop_chance(dist: f64, far: f64, too_far: f64) -> f64 {
+    if too_far > far {
+        (dist - far) / (too_far - far)
+    } else if dist >= too_far {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// A standard normal draw (Box-Muller, through goalmine_core::math).
+fn gaussian(rng: &mut Rng) -> f64 {
+    let u1 = rng.unit().max(1e-300);
+    let u2 = rng.unit();
+    (-2.0 * math::ln(u1)).sqrt() * math::cos(2.0 * PI * u2)
+}
+
+/// The observer: position, velocity, head direction (rad) and focus point.
+struct Eye {
+    pos: Vec2,
+    vel: Vec2,
+    head: f64,
+    focus: Vec2,
+    half_cone: f64,
+    high: bool,
+}
+
+/// What one object looks like from the eye.
+struct Sight {
+    d: f64,
+    dir_rad: f64,
+    rel: Vec2,
+}
+
+impl Eye {
+    fn sight(&self, pos: Vec2) -> Sight {
+        let rel = pos - self.pos;
+        Sight { d: rel.norm(), dir_rad: normalize_angle(rel.angle() - self.head), rel }
+    }
+}
+
+fn push_dir(out: &mut Vec<u8>, rad: f64) {
+    let _ = write!(out, " {}", rad.to_degrees().round_ties_even() as i64);
+}
+
+/// Appends ` dist_chg dir_chg` for an object moving at `vel`.
+fn push_changes(out: &mut Vec<u8>, eye: &Eye, s: &Sight, vel: Vec2, dist: f64) {
+    let (dist_chg, dir_chg) = if s.d > 0.0 {
+        let v = vel - eye.vel;
+        let e = s.rel * (1.0 / s.d);
+        let dist_raw = v.dot(e);
+        let dir_raw = ((v.y * e.x - v.x * e.y) / s.d).to_degrees();
+        let dir_chg = if dir_raw == 0.0 { 0.0 } else { quantize(dir_raw, 0.1) };
+        (dist * quantize(dist_raw / s.d, 0.02), dir_chg)
+    } else {
+        (0.0, 0.0)
+    };
+    out.push(b' ');
+    push_float(out, dist_chg);
+    out.push(b' ');
+    push_float(out, dir_chg);
+}
+
+/// What is seen of an object: in the cone (named), close (anonymous) or nothing.
+enum Seen {
+    Named,
+    Close,
+    No,
+}
+
+fn visibility(s: &Sight, eye: &Eye, max_len: f64, visible_distance: f64) -> Seen {
+    if s.dir_rad.abs() < eye.half_cone && s.d < max_len {
+        Seen::Named
+    } else if s.d <= visible_distance {
+        Seen::Close
+    } else {
+        Seen::No
+    }
+}
+
+/// `(see T ...)` for player `me`.
+#[allow(clippy::too_many_arguments)]
+pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &[Landmark], obs: &ObservationLengths, rng: &mut Rng) {
+    let sp = &world.profile.server;
+    let p = &world.players[me];
+    let slot = &slots[me];
+    let head = p.body + p.neck;
+    let eye = Eye {
+        pos: p.pos,
+        vel: p.vel,
+        head,
+        focus: p.pos + Vec2::polar(slot.focus.0, head + slot.focus.1.to_radians()),
+        half_cone: (p.view_width / 2.0).to_radians(),
+        high: p.view_quality == ViewQuality::High,
+    };
+    out.clear();
+    let _ = write!(out, "(see {}", world.time);
+    for m in marks {
+        let s = eye.sight(m.pos);
+        let close = match visibility(&s, &eye, obs.flag_max, sp.visible_distance) {
+            Seen::No => continue,
+            Seen::Close => true,
+            Seen::Named => false,
+        };
+        let name = match (close, m.goal) {
+            (true, true) => "G",
+            (true, false) => "F",
+            (false, _) => m.name,
+        };
+        let _ = write!(out, " (({name})");
+        if !eye.high {
+            push_dir(out, s.dir_rad);
+            out.push(b')');
+            continue;
+        }
+        let dist = seen_distance(s.d, m.pos.dist(eye.focus), sp.quantize_step_l);
+        out.push(b' ');
+        push_float(out, dist);
+        push_dir(out, s.dir_rad);
+        if !close && !decide(drop_chance(dist, obs.flag_chg_far, obs.flag_chg_too_far), rng) {
+            push_changes(out, &eye, &s, Vec2::ZERO, dist);
+        }
+        out.push(b')');
+    }
+    let ball = &world.ball;
+    let s = eye.sight(ball.pos);
+    let ball_seen = visibility(&s, &eye, obs.ball_max, sp.visible_distance);
+    if !matches!(ball_seen, Seen::No) {
+        let close = matches!(ball_seen, Seen::Close);
+        out.extend_from_slice(if close { b" ((B)" } else { b" ((b)" });
+        if eye.high {
+            let dist = seen_distance(s.d, ball.pos.dist(eye.focus), sp.quantize_step);
+            out.push(b' ');
+            push_float(out, dist);
+            push_dir(out, s.dir_rad);
+            if !close && !decide(drop_chance(dist, obs.ball_vel_far, obs.ball_vel_too_far), rng) {
+                push_changes(out, &eye, &s, ball.vel, dist);
+            }
+        } else {
+            push_dir(out, s.dir_rad);
+        }
+        out.push(b')');
+    }
+    for (k, q) in world.players.iter().enumerate() {
+        if k == me || !q.enabled {
+            continue;
+        }
+        let s = eye.sight(q.pos);
+        let close = match visibility(&s, &eye, obs.player_max, sp.visible_distance) {
+            Seen::No => continue,
+            Seen::Close => true,
+            Seen::Named => false,
+        };
+        if close {
+            out.extend_from_slice(b" ((P)");
+            if eye.high {
+                let dist = seen_distance(s.d, q.pos.dist(eye.focus), sp.quantize_step);
+                out.push(b' ');
+                push_float(out, dist);
+            }
+            push_dir(out, s.dir_rad);
+            out.push(b')');
+            continue;
+        }
+        let dist = seen_distance(s.d, q.pos.dist(eye.focus), sp.quantize_step);
+        let team_known = !decide(drop_chance(dist, obs.team_far, obs.team_too_far), rng);
+        let unum_known = team_known && !decide(drop_chance(dist, obs.unum_far, obs.unum_too_far), rng);
+        let team = &world.team_names[q.id.side.index()];
+        match (team_known, unum_known) {
+            (false, _) => out.extend_from_slice(b" ((p)"),
+            (true, false) => {
+                let _ = write!(out, " ((p \"{team}\")");
+            }
+            (true, true) => {
+                let _ = write!(out, " ((p \"{team}\" {}{})", q.id.unum, if q.goalie { " goalie" } else { "" });
+            }
+        }
+        if !eye.high {
+            push_dir(out, s.dir_rad);
+            out.push(b')');
+            continue;
+        }
+        out.push(b' ');
+        push_float(out, dist);
+        push_dir(out, s.dir_rad);
+        if unum_known {
+            push_changes(out, &eye, &s, q.vel, dist);
+            push_dir(out, normalize_angle(q.body - head));
+            push_dir(out, normalize_angle(q.body + q.neck - head));
+        }
+        if team_known {
+            if let Some(t) = slots[k].arm.target.filter(|_| slots[k].arm.expires > 0) {
+                let sigma = math::powi(s.d / obs.team_too_far, 4) * (PI - 1.25f64.to_radians()) + 1.25f64.to_radians();
+                let true_dir = (t - eye.pos).angle() - head;
+                push_dir(out, normalize_angle(true_dir + sigma * gaussian(rng)));
+            }
+            if q.tackle_cycles > 0 {
+                out.extend_from_slice(b" t");
+            } else if slots[k].kick_marker {
+                out.extend_from_slice(b" k");
+            }
+        }
+        out.push(b')');
+    }
+    lines(out, &eye);
+    out.push(b')');
+}
+
+/// The pitch lines seen along the centre line of sight (rcss-protocol.md 5.7).
+fn lines(out: &mut Vec<u8>, eye: &Eye) {
+    let (hl, hw) = (pitch::HALF_LENGTH, pitch::HALF_WIDTH);
+    let inside = eye.pos.x.abs() < hl && eye.pos.y.abs() < hw;
+    // name, a point of the line, outward normal, whether the line runs along x
+    let all: [(&str, f64, Vec2, bool); 4] = [
+        ("l l", -hl, Vec2::new(-1.0, 0.0), false),
+        ("l r", hl, Vec2::new(1.0, 0.0), false),
+        ("l t", -hw, Vec2::new(0.0, -1.0), true),
+        ("l b", hw, Vec2::new(0.0, 1.0), true),
+    ];
+    let mut seen = 0;
+    for (name, at, normal, along_x) in all {
+        let own = if along_x { eye.pos.y } else { eye.pos.x };
+        let beyond = (own - at) * (if along_x { normal.y } else { normal.x }) > 0.0;
+        let normal = if beyond { normal * -1.0 } else { normal };
+        let a = normalize_angle(eye.head - normal.angle());
+        if a.abs() >= PI / 2.0 {
+            continue;
+        }
+        let perp = (own - at).abs();
+        let along = perp / math::cos(a);
+        let hit = eye.pos + Vec2::polar(along, eye.head);
+        let on_segment = if along_x { hit.x.abs() <= hl } else { hit.y.abs() <= hw };
+        if !on_segment {
+            continue;
+        }
+        let _ = write!(out, " (({name})");
+        if eye.high {
+            out.push(b' ');
+            push_float(out, quantize(qlog(along.abs(), 0.01), 0.1));
+        }
+        push_dir(out, if a > 0.0 { a - PI / 2.0 } else { a + PI / 2.0 });
+        out.push(b')');
+        seen += 1;
+        if inside && seen == 1 {
+            break;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn landmark_table() {
+        let m = landmarks(&ServerParams::default());
+        assert_eq!(m.len(), 55);
+        let get = |n: &str| m.iter().find(|l| l.name == n).unwrap().pos;
+        assert_eq!(get("f g r t"), Vec2::new(52.5, -7.01));
+        assert_eq!(get("f t l 30"), Vec2::new(-30.0, -39.0));
+        assert_eq!(get("f r b 20"), Vec2::new(57.5, 20.0));
+        assert_eq!(get("f p l b"), Vec2::new(-36.0, 20.16));
+        assert_eq!(m.iter().filter(|l| l.goal).count(), 2);
+    }
+
+    #[test]
+    fn quantised_distances_match_the_spec_examples() {
+        assert!((seen_distance(23.4, 23.4, 0.1) - 24.5).abs() < 1e-9);
+        assert!((seen_distance(20.0, 20.0, 0.1) - 20.1).abs() < 1e-9);
+        assert!((seen_distance(55.0, 55.0, 0.01) - 55.1).abs() < 1e-9);
+    }
+}
