@@ -16,7 +16,7 @@ use std::time::{Duration, Instant};
 #[pyo3(signature = (
     host = "0.0.0.0", port = 6000, coach_port = 6001, olcoach_port = 6002, synch = false, profile = "v19",
     fullstate_l = false, fullstate_r = false, seed = 1, log_dir = None, auto = false, half_time = None,
-    kick_off_wait = None, coach_mode = false, on_ready = None
+    kick_off_wait = None, coach_mode = false, players = 22, on_ready = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn serve<'py>(
@@ -35,6 +35,7 @@ pub fn serve<'py>(
     half_time: Option<i64>,
     kick_off_wait: Option<u32>,
     coach_mode: bool,
+    players: usize,
     on_ready: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let host = host.parse().map_err(|_| Error::Choice { arg: "host", found: host.to_string(), expected: &["an IP address"] })?;
@@ -52,6 +53,7 @@ pub fn serve<'py>(
         half_time,
         kick_off_wait,
         coach_mode,
+        players_expected: players,
         ..ServeConfig::default()
     };
     let server = crate::detach::run(py, move || Server::bind(config).map_err(Error::from))?;

@@ -10,7 +10,7 @@ mod write;
 
 pub use detect::{detect_format, Format};
 pub use reader::{read_param_line, read_rcg, read_rcg_with, RcgReader, ReadOptions};
-pub use write::{RcgWriter, WriteVersion};
+pub use write::{show_line, RcgWriter, WriteVersion};
 
 use crate::error::Warning;
 use goalmine_core::{Frame, PlayMode, PlayerParams, PlayerType, Profile, Rules, ServerParams};

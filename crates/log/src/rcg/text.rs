@@ -151,6 +151,7 @@ pub(crate) fn parse_show(s: &[u8], f: &mut Frame) -> R<()> {
     let mut c = Cur::new(s);
     c.lit(b"(show", "`(show`")?;
     f.time = c.u32("cycle number")?;
+    show_inline_items(&mut c, f)?;
     c.expect(b'(', "`((b)`")?;
     c.expect(b'(', "`((b)`")?;
     c.lit(b"b", "`(b)`")?;
@@ -168,6 +169,39 @@ pub(crate) fn parse_show(s: &[u8], f: &mut Frame) -> R<()> {
         parse_player(&mut c, f, &mut seen)?;
     }
     c.end()
+}
+
+/// The monitor protocol's show (rcssserver's `dispsender`, v5) carries the
+/// play mode and the teams inline: `(show T (pm N) (tm L R SL SR [..]) ((b) ...`.
+fn show_inline_items(c: &mut Cur<'_>, f: &mut Frame) -> R<()> {
+    loop {
+        c.ws();
+        let rest = &c.s[c.p..];
+        if rest.starts_with(b"(pm ") {
+            c.p += 4;
+            let id = c.u32("play mode id")?;
+            f.play_mode = u8::try_from(id).ok().and_then(PlayMode::from_id).map_or_else(|| c.err("a play mode id (0-51)"), Ok)?;
+            c.expect(b')', "`)` after the play mode")?;
+        } else if rest.starts_with(b"(tm ") {
+            c.p += 4;
+            c.token();
+            c.token();
+            f.score[0] = c.u32("left score")?;
+            f.score[1] = c.u32("right score")?;
+            let mut pens = [0u32; 4];
+            let mut n = 0;
+            while !c.eat(b')') {
+                if n == 4 {
+                    return c.err("`)` closing the team item");
+                }
+                pens[n] = c.u32("penalty counts")?;
+                n += 1;
+            }
+            f.penalty_score = (n == 4).then_some([pens[0], pens[2]]);
+        } else {
+            return Ok(());
+        }
+    }
 }
 
 fn parse_player(c: &mut Cur<'_>, f: &mut Frame, seen: &mut u32) -> R<()> {
@@ -458,6 +492,16 @@ mod tests {
     use super::*;
 
     const SHOW: &str = "(show 461 ((b) 42.6389 -3.1028 2.1375 1.7754) ((l 1) 0 0x9 -50 0 0 0 0 0 (v h 60) (s 7750.22 0.971129 1 117348) (c 3 186 493 0 1 683 25 69 0 10 140)) ((l 10) 7 0x3 39.8893 -5.0781 0.0367 -0.0201 -23.774 58 35.9456 -4.9738 (v h 60) (s 7750.22 0.971129 1 117348) (f l 2) (c 3 186 493 0 1 683 25 69 0 10 140)) ((r 1) 0 0 -30 -37 -0 0 0 0 (v l 90) (fp 0 0) (s 8000 1 1) (c 0 0 0 0 0 0 0 0 0 0 0 7)))";
+
+    #[test]
+    fn monitor_show_carries_play_mode_and_teams() {
+        let mut f = Frame::empty();
+        let line = "(show 12 (pm 3) (tm TeamA null 2 1) ((b) 1 2 0.5 0) ((l 1) 0 0x9 -50 0 0 0 0 0 (v h 120) (fp 0 0) (s 8000 1 1 130600) (c 0 0 0 0 1 0 0 0 0 0 0 0)))";
+        parse_show(line.as_bytes(), &mut f).ok().unwrap();
+        assert_eq!((f.time, f.play_mode, f.score), (12, PlayMode::PlayOn, [2, 1]));
+        assert_eq!(f.ball.pos.x, 1.0);
+        assert!(parse_show(b"(show 12 (pm 99) ((b) 0 0 0 0))", &mut f).is_err());
+    }
 
     #[test]
     fn show_with_optional_parts() {

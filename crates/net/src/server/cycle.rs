@@ -21,8 +21,8 @@ const SYNCH_IDLE: Duration = Duration::from_millis(50);
 const POLL_SLEEP: Duration = Duration::from_micros(20);
 
 /// Collects the referee's calls of a step or a trainer action.
-struct CallSink<'a> {
-    calls: &'a mut Vec<(u32, u32, goalmine_engine::RefereeCall)>,
+pub(crate) struct CallSink<'a> {
+    pub calls: &'a mut Vec<(u32, u32, goalmine_engine::RefereeCall)>,
 }
 
 impl EventSink for CallSink<'_> {
@@ -102,11 +102,21 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
             st.send_to_player(i, b"(think)");
         }
     }
+    for who in [None, Some(goalmine_core::Side::Left), Some(goalmine_core::Side::Right)] {
+        let eye = match who {
+            None => st.trainer.as_ref().is_some_and(|c| c.eye),
+            Some(s) => st.olcoaches[s.index()].as_ref().is_some_and(|c| c.eye),
+        };
+        if eye {
+            st.send_to_coach(who, b"(think)");
+        }
+    }
     let start = Instant::now();
     let mut rounds = 0u32;
     loop {
         let got = st.receive_all()?;
-        let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done);
+        let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done)
+            || st.coach_conns().any(|c| c.eye && !c.done);
         if !waiting {
             return Ok(());
         }
@@ -152,8 +162,19 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
     }
     let f = &*frame;
     st.log(|r| r.on_frame(f));
+    if !st.monitors.is_empty() {
+        let mut msg = std::mem::take(&mut st.msg);
+        super::monitor::show(&mut msg, f, &st.world.team_names, None);
+        st.send_to_monitors(&msg);
+        st.msg = msg;
+    }
     for s in st.slots.iter_mut() {
         s.after_step();
+    }
+    st.to_hear = std::mem::take(&mut st.said);
+    st.coach_to_hear = std::mem::take(&mut st.coach_audio);
+    for c in st.coach_conns_mut() {
+        c.done = false;
     }
 }
 
@@ -169,6 +190,19 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
             if st.slots[i].socket.is_some() {
                 st.send_msg_to_player(i);
             }
+        }
+        let msg = std::mem::take(&mut st.msg);
+        for side in [goalmine_core::Side::Left, goalmine_core::Side::Right] {
+            st.send_to_coach(Some(side), &msg);
+        }
+        st.msg = msg;
+        if st.trainer.as_ref().is_some_and(|t| t.ear) {
+            // The trainer hears the referee in another order (a server quirk).
+            st.msg.clear();
+            let _ = write!(st.msg, "(hear referee {time} {text})");
+            let msg = std::mem::take(&mut st.msg);
+            st.send_to_coach(None, &msg);
+            st.msg = msg;
         }
     }
     st.calls = calls;
@@ -189,6 +223,7 @@ fn sense(st: &mut Stadium) {
             body::fullstate(&mut st.msg, &st.world, &st.slots, i);
             st.send_msg_to_player(i);
         }
+        hear(st, i);
         if st.slots[i].synch_see {
             let slot = &mut st.slots[i];
             slot.see_counter += 1;
@@ -198,12 +233,38 @@ fn sense(st: &mut Stadium) {
             }
         }
     }
+    st.to_hear.clear();
+    st.coach_to_hear = Default::default();
+    for who in [None, Some(goalmine_core::Side::Left), Some(goalmine_core::Side::Right)] {
+        let eye = match who {
+            None => st.trainer.as_ref().is_some_and(|c| c.eye),
+            Some(s) => st.olcoaches[s.index()].as_ref().is_some_and(|c| c.eye),
+        };
+        if eye {
+            super::coach::see_global(&mut st.msg, &st.world, Some(&st.slots), false);
+            let msg = std::mem::take(&mut st.msg);
+            st.send_to_coach(who, &msg);
+            st.msg = msg;
+        }
+    }
     // The asynchronous timer ticks every send_step / 4 (37.5 ms): 2 or 3 times a cycle.
     let tick = (st.proto.send_step.max(4) as u64 * 2) / 4;
     let before = st.visual_clock / tick;
     st.visual_clock += st.world.profile.server.simulator_step.max(1) as u64 * 2;
     for _ in before..st.visual_clock / tick {
         async_visual(st);
+    }
+}
+
+/// What player `i` hears at this sense tick.
+fn hear(st: &mut Stadium, i: usize) {
+    if st.to_hear.is_empty() && st.coach_to_hear == Default::default() {
+        return;
+    }
+    let mut out = Vec::new();
+    super::audio::deliver(&st.world, &mut st.slots[i], &st.to_hear, &st.coach_to_hear, &st.proto, &mut st.sensor_rng, &mut out);
+    for m in &out {
+        st.send_to_player(i, m);
     }
 }
 

@@ -6,13 +6,18 @@
 //! * [`init`]: `init`, `reconnect`, `dispinit` and their error replies;
 //! * [`player`]: a player slot and the execution of its commands;
 //! * [`body`]: `sense_body` and `fullstate`;
-//! * [`see`]: the visual sensor;
+//! * [`see`]: the visual sensor; [`audio`]: hear of says;
+//! * [`coach`]: the trainer's and online coaches' commands, see_global;
+//! * [`monitor`]: the monitor protocol v5 (`show` after every step);
 //! * the cycle: [`stadium`] (clients, receiving) and `cycle` (timing,
 //!   synch mode, the step, the sensors, the logs).
 
+pub mod audio;
 pub mod body;
+pub mod coach;
 mod cycle;
 pub mod init;
+pub mod monitor;
 pub mod params;
 pub mod player;
 pub mod see;

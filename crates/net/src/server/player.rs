@@ -103,6 +103,8 @@ pub struct Slot {
     pub clang: Option<(i64, i64)>,
     /// This cycle's accepted say (heard next cycle).
     pub said: Option<String>,
+    /// Hearing capacity left this cycle: [teammates, opponents].
+    pub hear_capacity: [i64; 2],
 }
 
 impl Slot {
@@ -126,6 +128,7 @@ impl Slot {
             ear: [[false, true], [false, true]],
             clang: None,
             said: None,
+            hear_capacity: [0, 0],
         }
     }
 

@@ -1,7 +1,10 @@
 //! goalmine serve over loopback UDP, spoken to by small raw clients.
 
 mod bad_input;
+mod coach;
 mod fuzz;
 mod handshake;
+mod monitor;
 mod harness;
+mod see;
 mod synch;
