@@ -6,7 +6,7 @@ from typing import Any, Literal, TypedDict
 __all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
-           "play_experiment", "shot_views", "score_features"]
+           "play_experiment", "shot_views", "score_features", "serve"]
 
 __version__: str
 DEFAULT_MIN_GOAL_LINE_SPEED: float
@@ -121,6 +121,38 @@ def play_match(
     gzip: bool = False,
     cycles: int | None = None,
 ) -> _MatchDict: ...
+class _ServeLogDict(TypedDict):
+    rcg: str
+    rcl: str | None
+
+class _ServeReportDict(TypedDict):
+    teams: tuple[str, str]
+    score: tuple[int, int]
+    cycles: int
+    steps: int
+    finished: bool
+    missed_cycles: int
+    datagrams: int
+    log: _ServeLogDict | None
+
+def serve(
+    host: str = "0.0.0.0",
+    port: int = 6000,
+    coach_port: int = 6001,
+    olcoach_port: int = 6002,
+    synch: bool = False,
+    profile: str = "v19",
+    fullstate_l: bool = False,
+    fullstate_r: bool = False,
+    seed: int = 1,
+    log_dir: str | None = None,
+    auto: bool = False,
+    half_time: int | None = None,
+    kick_off_wait: int | None = None,
+    coach_mode: bool = False,
+    players: int = 22,
+    on_ready: Callable[[int, int, int], None] | None = None,
+) -> _ServeReportDict: ...
 def play_tournament(
     teams: list[str],
     rounds: int,

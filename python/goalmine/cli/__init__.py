@@ -4,7 +4,7 @@
 :mod:`~goalmine.cli.progress` the one progress display. Each other module registers its commands:
 ``data`` (extract, analyze, log info), ``models`` (train, evaluate, export-cpp), ``play`` (presets,
 match, tournament, experiment), ``compare`` (compare, view), ``reproduce`` and ``physics``
-(physics kick-noise and replay, bench goalie). Each command imports the modules it needs (numpy,
+(physics kick-noise and replay, bench goalie), ``serve`` (the engine as an rcssserver). Each command imports the modules it needs (numpy,
 pandas, pyarrow, matplotlib behind them) when it runs, so that every command starts at once.
 """
 
@@ -19,5 +19,6 @@ from goalmine.cli import data  # noqa: E402,F401
 from goalmine.cli import compare  # noqa: E402,F401
 from goalmine.cli import reproduce  # noqa: E402,F401
 from goalmine.cli import physics  # noqa: E402,F401
+from goalmine.cli import serve  # noqa: E402,F401
 
 __all__ = ["app", "main"]
