@@ -44,6 +44,22 @@ pub fn push_float(out: &mut Vec<u8>, v: f64) {
         return;
     }
     let start = out.len();
+    // Fast path, one formatting: the decimal exponent by exact comparison.
+    // A rounding that carries into the next power of ten only adds a zero
+    // that the trimming removes, except at 1e6 (exponent form in C++).
+    const POW10: [f64; 10] = [1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5];
+    let a = v.abs();
+    if (1e-4..1e6).contains(&a) {
+        let k = POW10.iter().rposition(|&p| a >= p).unwrap_or(0);
+        let decimals = 9 - k;
+        let _ = write!(out, "{:.*}", decimals, v);
+        let int_digits = out[start..].iter().take_while(|&&c| c != b'.').filter(|c| c.is_ascii_digit()).count();
+        if int_digits <= 6 {
+            trim_fraction(out, start);
+            return;
+        }
+        out.truncate(start);
+    }
     // Round to 6 significant digits first: the rounding may carry into the
     // next power of ten (999999.7 -> 1e+06), which fixes the notation.
     let _ = write!(out, "{:.5e}", v);
@@ -199,6 +215,38 @@ pub(crate) use param_table;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exponent-first formatting `push_float` skips in its fast path.
+    fn reference(v: f64) -> String {
+        use std::io::Write;
+        let mut out = Vec::new();
+        let _ = write!(out, "{:.5e}", v);
+        let text = String::from_utf8(out).unwrap();
+        let (_, e) = text.split_once('e').unwrap();
+        let exp: i32 = e.parse().unwrap();
+        if (-4..6).contains(&exp) {
+            let s = format!("{:.*}", (5 - exp) as usize, v);
+            if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+        } else {
+            format_float(v)
+        }
+    }
+
+    #[test]
+    fn the_fast_path_prints_what_the_exponent_first_path_prints() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for i in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mantissa = (x >> 11) as f64 / (1u64 << 53) as f64;
+            let v = (mantissa * 10.0) * 10f64.powi((i % 13) - 6) * if i % 2 == 0 { 1.0 } else { -1.0 };
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+        }
+        for v in [9.999995, 9.9999951, 99999.95, 0.000099999996, 999999.49, 0.1, 1e-4, 123456.5, 0.30000000000000004] {
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+        }
+    }
 
     #[test]
     fn floats_print_like_rcssserver() {

@@ -144,6 +144,14 @@ fn push_floats(out: &mut Vec<u8>, values: &[f64]) {
 /// `(fullstate T ...)` (v13+ form; v18+ adds focus points and change_focus)
 /// for `slot`'s player: exact, absolute values of every enabled player.
 pub fn fullstate(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize) {
+    let mut players = Vec::new();
+    fullstate_players(&mut players, world, slots, slots[me].version >= 18);
+    fullstate_with(out, world, slots, me, &players);
+}
+
+/// The fullstate of player `me` around `players`, the part that is the same
+/// for every receiver ([`fullstate_players`], built once per cycle).
+pub fn fullstate_with(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, players: &[u8]) {
     let slot = &slots[me];
     let v = slot.version;
     let p = &world.players[me];
@@ -179,7 +187,16 @@ pub fn fullstate(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize) {
     push_float(out, target.0);
     let _ = write!(out, " {}) (count {}))", target.1, c.pointto);
     let (us, them) = (slot.id.side.index(), slot.id.side.opponent().index());
-    let _ = write!(out, " (score {} {}) ((b)", world.score[us], world.score[them]);
+    let _ = write!(out, " (score {} {})", world.score[us], world.score[them]);
+    out.extend_from_slice(players);
+    out.push(b')');
+}
+
+/// The ball and every enabled player as fullstate lists them (the same for
+/// every receiver of a protocol generation: `focus_points` for v18+).
+pub fn fullstate_players(out: &mut Vec<u8>, world: &World, slots: &[Slot], focus_points: bool) {
+    out.clear();
+    out.extend_from_slice(b" ((b)");
     push_floats(out, &[world.ball.pos.x, world.ball.pos.y, world.ball.vel.x, world.ball.vel.y]);
     out.push(b')');
     for (q, s) in world.players.iter().zip(slots) {
@@ -194,7 +211,7 @@ pub fn fullstate(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize) {
             // rcssserver prints the pointing direction in radians here.
             push_floats(out, &[rel.norm(), normalize_angle(rel.angle() - q.body - q.neck)]);
         }
-        if v >= 18 {
+        if focus_points {
             out.extend_from_slice(b" (focus_point");
             push_floats(out, &[s.focus.0, s.focus.1]);
             out.push(b')');
@@ -216,7 +233,6 @@ pub fn fullstate(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize) {
         }
         out.push(b')');
     }
-    out.push(b')');
 }
 
 #[cfg(test)]

@@ -34,6 +34,13 @@ impl EventSink for CallSink<'_> {
 }
 
 pub(crate) fn run(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
+    let start = Instant::now();
+    let r = run_loop(st, stop);
+    st.timing.wall = start.elapsed();
+    r
+}
+
+fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
     let mut frame = Frame::empty();
     let mut next_step = Instant::now() + step_interval(&st.world);
     let mut game_over_steps = 0i64;
@@ -150,9 +157,13 @@ fn auto_kick_off(st: &mut Stadium) {
 
 /// The step, then the referee's calls, the logs and the slots' per-step state.
 fn step(st: &mut Stadium, frame: &mut Frame) {
+    let start = Instant::now();
+    st.flush_rcl();
     let commands: [goalmine_core::ClientCommand; 22] = std::array::from_fn(|i| st.slots[i].pending);
     let mut sink = CallSink { calls: &mut st.calls };
     goalmine_engine::step(&mut st.world, &commands, &mut sink);
+    st.timing.step += start.elapsed();
+    st.timing.cycles += 1;
     announce_calls(st);
     st.world.write_frame(frame);
     for (p, s) in frame.players.iter_mut().zip(&st.slots) {
@@ -180,6 +191,10 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
 
 /// `(hear T referee MSG)` to every player, and the rcl's referee lines.
 pub(crate) fn announce_calls(st: &mut Stadium) {
+    if st.calls.is_empty() {
+        return;
+    }
+    st.flush_rcl();
     let calls = std::mem::take(&mut st.calls);
     for (time, stoppage, call) in &calls {
         let text = call.to_string();
@@ -213,6 +228,14 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
 /// sense_body, fullstate, what it hears, then its synchronous see; then one
 /// cycle's worth of the asynchronous visual timer.
 fn sense(st: &mut Stadium) {
+    let start = Instant::now();
+    sense_untimed(st);
+    st.timing.sense += start.elapsed();
+}
+
+fn sense_untimed(st: &mut Stadium) {
+    // The players' part of fullstate is the same for every receiver: built once.
+    let mut cache: [Option<Vec<u8>>; 2] = [None, None];
     for i in 0..22 {
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
             continue;
@@ -220,7 +243,13 @@ fn sense(st: &mut Stadium) {
         body::sense_body(&mut st.msg, &st.world, &st.slots[i]);
         st.send_msg_to_player(i);
         if st.config.fullstate_for(st.slots[i].id.side) {
-            body::fullstate(&mut st.msg, &st.world, &st.slots, i);
+            let generation = usize::from(st.slots[i].version >= 18);
+            let players = cache[generation].get_or_insert_with(|| {
+                let mut b = std::mem::take(&mut st.fullstate_players[generation]);
+                body::fullstate_players(&mut b, &st.world, &st.slots, generation == 1);
+                b
+            });
+            body::fullstate_with(&mut st.msg, &st.world, &st.slots, i, players);
             st.send_msg_to_player(i);
         }
         hear(st, i);
@@ -231,6 +260,11 @@ fn sense(st: &mut Stadium) {
                 slot.see_counter = 0;
                 send_see(st, i);
             }
+        }
+    }
+    for (k, c) in cache.into_iter().enumerate() {
+        if let Some(b) = c {
+            st.fullstate_players[k] = b;
         }
     }
     st.to_hear.clear();

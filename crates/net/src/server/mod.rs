@@ -124,7 +124,23 @@ pub struct ServeReport {
     pub missed_cycles: u64,
     /// Datagrams received from clients (all ports).
     pub datagrams: u64,
+    pub timing: CycleTiming,
     pub log: Option<RecordedFiles>,
+}
+
+/// Where the server's time went (wall clock; measured around each part).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CycleTiming {
+    /// Engine steps taken.
+    pub cycles: u64,
+    /// In the engine's step (commands, movement, referee, stamina).
+    pub step: std::time::Duration,
+    /// Building and sending sense_body, fullstate, hear, see, see_global.
+    pub sense: std::time::Duration,
+    /// Reading and executing client datagrams (read calls that found something).
+    pub receive: std::time::Duration,
+    /// The whole run, waiting for clients included.
+    pub wall: std::time::Duration,
 }
 
 /// What can stop the server.

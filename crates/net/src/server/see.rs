@@ -86,8 +86,31 @@ fn quantize(v: f64, step: f64) -> f64 {
 /// The distance a player sees (rcss-protocol.md 5.4): `d` the exact distance,
 /// `f` the object's distance to the focus point, `q` the quantise step.
 pub fn seen_distance(d: f64, f: f64, q: f64) -> f64 {
-    let seen = (d - ((f - qlog(f, q)) + (d - qlog(d, q))) / 2.0).max(0.0);
+    let qd = qlog(d, q);
+    // Without change_focus the focus point is the eye itself: f == d.
+    let qf = if f == d { qd } else { qlog(f, q) };
+    let seen = (d - ((f - qf) + (d - qd)) / 2.0).max(0.0);
     quantize(seen, 0.1)
+}
+
+/// Prints a value already quantised to 0.1 (`rint(x / 0.1) * 0.1`), as
+/// [`push_float`] would print it (`24.5`, `53`, `-0.3`), without the general
+/// float formatter: see messages are mostly such numbers.
+pub fn push_tenths(out: &mut Vec<u8>, v: f64) {
+    if !v.is_finite() || v.abs() >= 1e5 {
+        push_float(out, v);
+        return;
+    }
+    let tenths = (v * 10.0).round() as i64;
+    if tenths == 0 {
+        out.push(b'0');
+        return;
+    }
+    let _ = write!(out, "{}{}", if tenths < 0 { "-" } else { "" }, tenths.unsigned_abs() / 10);
+    let frac = tenths.unsigned_abs() % 10;
+    if frac != 0 {
+        let _ = write!(out, ".{frac}");
+    }
 }
 
 /// `decide(p)`: yes for p >= 1, no for p <= 0 (or undefined), else a draw.
@@ -162,7 +185,7 @@ fn push_changes(out: &mut Vec<u8>, eye: &Eye, s: &Sight, vel: Vec2, dist: f64) {
     out.push(b' ');
     push_float(out, dist_chg);
     out.push(b' ');
-    push_float(out, dir_chg);
+    push_tenths(out, dir_chg);
 }
 
 /// What is seen of an object: in the cone (named), close (anonymous) or nothing.
@@ -219,7 +242,7 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
         }
         let dist = seen_distance(s.d, m.pos.dist(eye.focus), sp.quantize_step_l);
         out.push(b' ');
-        push_float(out, dist);
+        push_tenths(out, dist);
         push_dir(out, s.dir_rad);
         if !close && !decide(drop_chance(dist, obs.flag_chg_far, obs.flag_chg_too_far), rng) {
             push_changes(out, &eye, &s, Vec2::ZERO, dist);
@@ -235,7 +258,7 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
         if eye.high {
             let dist = seen_distance(s.d, ball.pos.dist(eye.focus), sp.quantize_step);
             out.push(b' ');
-            push_float(out, dist);
+            push_tenths(out, dist);
             push_dir(out, s.dir_rad);
             if !close && !decide(drop_chance(dist, obs.ball_vel_far, obs.ball_vel_too_far), rng) {
                 push_changes(out, &eye, &s, ball.vel, dist);
@@ -260,7 +283,7 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
             if eye.high {
                 let dist = seen_distance(s.d, q.pos.dist(eye.focus), sp.quantize_step);
                 out.push(b' ');
-                push_float(out, dist);
+                push_tenths(out, dist);
             }
             push_dir(out, s.dir_rad);
             out.push(b')');
@@ -285,7 +308,7 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
             continue;
         }
         out.push(b' ');
-        push_float(out, dist);
+        push_tenths(out, dist);
         push_dir(out, s.dir_rad);
         if unum_known {
             push_changes(out, &eye, &s, q.vel, dist);
@@ -340,7 +363,7 @@ fn lines(out: &mut Vec<u8>, eye: &Eye) {
         let _ = write!(out, " (({name})");
         if eye.high {
             out.push(b' ');
-            push_float(out, quantize(qlog(along.abs(), 0.01), 0.1));
+            push_tenths(out, quantize(qlog(along.abs(), 0.01), 0.1));
         }
         push_dir(out, if a > 0.0 { a - PI / 2.0 } else { a + PI / 2.0 });
         out.push(b')');
@@ -354,6 +377,17 @@ fn lines(out: &mut Vec<u8>, eye: &Eye) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tenths_print_as_the_general_formatter_does() {
+        for k in -20000i64..20000 {
+            let v = quantize(k as f64 * 0.1 + 0.01, 0.1);
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            push_tenths(&mut a, v);
+            push_float(&mut b, v);
+            assert_eq!(a, b, "{v}");
+        }
+    }
 
     #[test]
     fn landmark_table() {

@@ -50,6 +50,11 @@ pub(crate) struct Stadium {
     text_replies: Vec<Vec<u8>>,
     pub missed_cycles: u64,
     pub datagrams: u64,
+    rcl_pending: Vec<(u8, u32, u32, Sender, String)>,
+    /// Reused buffers of fullstate's players part (before v18, v18+).
+    pub fullstate_players: [Vec<u8>; 2],
+    /// Where the server's time went.
+    pub timing: super::CycleTiming,
     pub trainer: Option<CoachConn>,
     pub monitors: Vec<MonitorConn>,
     pub olcoaches: [Option<CoachConn>; 2],
@@ -151,6 +156,9 @@ impl Stadium {
             text_replies: Vec::new(),
             missed_cycles: 0,
             datagrams: 0,
+            rcl_pending: Vec::new(),
+            fullstate_players: [Vec::with_capacity(4096), Vec::with_capacity(4096)],
+            timing: super::CycleTiming::default(),
             landmarks,
             trainer: None,
             monitors: Vec::new(),
@@ -176,10 +184,37 @@ impl Stadium {
         }
     }
 
+    /// Notes a client's message for the rcl. Messages wait until the next
+    /// step or referee call and are then written client by client (l1..r11,
+    /// trainer, coaches) rather than in arrival order, so that the same
+    /// inputs give the same log bytes however the datagrams interleaved.
     fn log_text(&mut self, sender: Sender, text: &[u8]) {
+        if self.recorder.is_none() {
+            return;
+        }
+        let key = match &sender {
+            Sender::Player { team, unum } => {
+                let side = usize::from(self.world.team_names[1] == *team && self.world.team_names[0] != *team);
+                (side * 11 + usize::from(*unum).saturating_sub(1)) as u8
+            }
+            Sender::Trainer => 22,
+            Sender::Coach { team } => 23 + u8::from(self.world.team_names[1] == *team),
+        };
         let (t, s) = (self.world.time, self.world.stoppage);
-        let text = String::from_utf8_lossy(text);
-        self.log(|r| r.on_command_text(t, s, &sender, &text));
+        self.rcl_pending.push((key, t, s, sender, String::from_utf8_lossy(text).into_owned()));
+    }
+
+    /// Writes the noted messages (see [`Stadium::log_text`]).
+    pub fn flush_rcl(&mut self) {
+        if self.rcl_pending.is_empty() {
+            return;
+        }
+        let mut pending = std::mem::take(&mut self.rcl_pending);
+        pending.sort_by_key(|e| e.0);
+        for (_, t, s, sender, text) in pending.drain(..) {
+            self.log(|r| r.on_command_text(t, s, &sender, &text));
+        }
+        self.rcl_pending = pending;
     }
 
     /// Auto mode: the players are in, or waited for long enough.
@@ -223,6 +258,15 @@ impl Stadium {
 
     /// Reads everything pending on every socket; returns the datagrams read.
     pub fn receive_all(&mut self) -> Result<usize, ServeError> {
+        let start = std::time::Instant::now();
+        let n = self.receive_all_untimed()?;
+        if n > 0 {
+            self.timing.receive += start.elapsed();
+        }
+        Ok(n)
+    }
+
+    fn receive_all_untimed(&mut self) -> Result<usize, ServeError> {
         let mut n = 0;
         for i in 0..22 {
             while let Some(sock) = self.slots[i].socket.as_ref() {
@@ -697,6 +741,7 @@ impl Stadium {
 
     /// Closes the logs and reports.
     pub fn finish(mut self) -> Result<ServeReport, ServeError> {
+        self.flush_rcl();
         let dir = self.config.log_dir.clone().unwrap_or_default();
         if let Some(e) = self.log_error.take() {
             return Err(ServeError::Log { dir, source: e });
@@ -713,6 +758,7 @@ impl Stadium {
             finished: self.world.play_mode == PlayMode::TimeOver,
             missed_cycles: self.missed_cycles,
             datagrams: self.datagrams,
+            timing: self.timing,
             log,
         })
     }

@@ -2,6 +2,7 @@
 
 mod bad_input;
 mod coach;
+mod determinism;
 mod fuzz;
 mod handshake;
 mod monitor;
