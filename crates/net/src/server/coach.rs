@@ -196,10 +196,8 @@ pub fn online_coach_command(
             let unum = w.first().and_then(|u| u.parse::<u8>().ok());
             let which = w.get(1).copied();
             match (unum, which) {
-                (Some(u), Some("goalie")) => {
-                    let _ = write!(reply, "(warning cannot_change_goalie_while_playon)");
-                    let _ = u;
-                }
+                // Making a field player the goalie is not implemented.
+                (Some(_), Some("goalie")) => reply.extend_from_slice(b"(error illegal_command_form)"),
                 (Some(u), Some(t)) => {
                     let Ok(t) = t.parse::<usize>() else {
                         reply.extend_from_slice(b"(error illegal_command_form)");

@@ -339,20 +339,29 @@ fn other(slot: &mut Slot, name: &str, args: &str, ctx: &mut Context<'_>, replies
             let _ = write!(m, "(ok clang (ver {lo} {hi}))");
             ctx.text_replies.push(m);
         }
-        "ear" => ear(slot, args, ctx)?,
+        "ear" => match ear(slot, args, ctx) {
+            Ok(()) => {}
+            Err(EarError::NoTeam(name)) => ctx.text_replies.push(format!("(error no team with name {name})").into_bytes()),
+            Err(EarError::Form) => return Err(()),
+        },
         _ => return Err(()),
     }
     Ok(())
 }
 
+enum EarError {
+    Form,
+    NoTeam(String),
+}
+
 /// `(ear (on|off [our|opp|l|r|left|right|TEAM] [partial|complete|p|c]))`.
-fn ear(slot: &mut Slot, args: &str, ctx: &mut Context<'_>) -> Result<(), ()> {
-    let inner = args.strip_prefix('(').and_then(|r| r.strip_suffix(')')).ok_or(())?;
+fn ear(slot: &mut Slot, args: &str, ctx: &mut Context<'_>) -> Result<(), EarError> {
+    let inner = args.strip_prefix('(').and_then(|r| r.strip_suffix(')')).ok_or(EarError::Form)?;
     let mut words = inner.split_whitespace();
     let on = match words.next() {
         Some("on") => true,
         Some("off") => false,
-        _ => return Err(()),
+        _ => return Err(EarError::Form),
     };
     let mut sides = [true, true];
     let mut modes = [true, true];
@@ -361,7 +370,7 @@ fn ear(slot: &mut Slot, args: &str, ctx: &mut Context<'_>) -> Result<(), ()> {
             "partial" | "p" => modes = [true, false],
             "complete" | "c" => modes = [false, true],
             team => {
-                let side = side_named(team, slot.id.side, &ctx.world.team_names).ok_or(())?;
+                let side = side_named(team, slot.id.side, &ctx.world.team_names).ok_or_else(|| EarError::NoTeam(team.to_string()))?;
                 let ours = side == slot.id.side;
                 sides = [ours, !ours];
             }

@@ -85,6 +85,8 @@ fn player_messages_on_the_players_own_socket() {
     let well_known = Client { socket: c.socket.try_clone().unwrap(), server: server.ports.player };
     well_known.send("(dash 100)");
     assert_eq!(c.recv_until("(error", Duration::from_secs(2)).unwrap(), "(error only_init_allowed_on_init_port)");
+    c.send("(ear (off Nobody))");
+    assert_eq!(c.recv_until("(error", Duration::from_secs(2)).unwrap(), "(error no team with name Nobody)");
     c.send("(sense_body)");
     let sb = c.recv_until("(sense_body", Duration::from_secs(2)).unwrap();
     assert!(sb.starts_with("(sense_body 0 (view_mode high normal) (stamina 8000 1 130600)"), "{sb}");
