@@ -9,7 +9,8 @@
 //! * [`see`]: the visual sensor; [`audio`]: hear of says;
 //! * [`coach`]: the trainer's and online coaches' commands, see_global;
 //! * [`monitor`]: the monitor protocol v5 (`show` after every step);
-//! * the cycle: [`stadium`] (clients, receiving) and `cycle` (timing,
+//! * the cycle: `stadium` (players, receiving), `staff` (trainer, coaches,
+//!   monitors) and `cycle` (timing,
 //!   synch mode, the step, the sensors, the logs).
 
 pub mod audio;
@@ -22,6 +23,7 @@ pub mod params;
 pub mod player;
 pub mod see;
 pub mod socket;
+mod staff;
 mod stadium;
 
 pub use params::{ObservationLengths, ProtocolParams};
