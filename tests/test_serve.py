@@ -62,3 +62,28 @@ def test_serve_command_is_registered() -> None:
     for option in ("--port", "--coach-port", "--olcoach-port", "--synch", "--profile", "--fullstate-l", "--fullstate-r",
                    "--seed", "--log", "--auto", "--half-time"):
         assert option in out.output
+
+
+def test_ctrl_c_stops_the_server_and_closes_its_logs(tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "goalmine.cli", "serve", "--port", "0", "--coach-port", "0",
+                             "--olcoach-port", "0", "--host", "127.0.0.1", "--log", str(tmp_path)],
+                            stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    assert proc.stderr is not None
+    line = proc.stderr.readline()
+    assert "players and monitors on 127.0.0.1:" in line, line
+    port = int(line.split("127.0.0.1:")[1].split(",")[0])
+    sock, _, reply = _client(port)
+    assert reply == "(init l 1 before_kick_off)"
+    time.sleep(0.3)
+    proc.send_signal(signal.SIGINT)
+    out, errs = proc.communicate(timeout=10)
+    assert proc.returncode == 130, errs
+    assert "stopped (Ctrl-C)" in errs
+    assert not (tmp_path / "incomplete.rcg").exists()
+    assert len(list(tmp_path.glob("*.rcg"))) == 1 and len(list(tmp_path.glob("*.rcl"))) == 1
+    sock.close()

@@ -37,10 +37,15 @@ def serve_cmd(
         err.print(f"goalmine serve ({mode}, {profile}): players and monitors on {host}:{player}, "
                   f"trainer on {trainer}, online coaches on {olcoach}", highlight=False)
 
-    report = run(lambda: serve(host=host, port=port, coach_port=coach_port, olcoach_port=olcoach_port, synch=synch,
-                               profile=profile, fullstate_l=fullstate_l, fullstate_r=fullstate_r, seed=seed,
-                               log_dir=log, auto=auto, half_time=half_time, kick_off_wait=kick_off_wait,
-                               coach_mode=coach, players=players, on_ready=ready))
+    try:
+        report = run(lambda: serve(host=host, port=port, coach_port=coach_port, olcoach_port=olcoach_port,
+                                   synch=synch, profile=profile, fullstate_l=fullstate_l, fullstate_r=fullstate_r,
+                                   seed=seed, log_dir=log, auto=auto, half_time=half_time,
+                                   kick_off_wait=kick_off_wait, coach_mode=coach, players=players, on_ready=ready))
+    except KeyboardInterrupt:
+        # The server has stopped and closed its logs before the interrupt reached Python.
+        err.print("stopped (Ctrl-C); the logs are closed", highlight=False)
+        raise typer.Exit(code=130) from None
     left, right = (t or "null" for t in report.teams)
     out.print(f"[bold]{left} {report.score[0]} - {report.score[1]} {right}[/] after {report.cycles} cycles"
               f" ({report.steps} steps, {report.missed_cycles} missed synch cycles)", highlight=False)
