@@ -379,6 +379,36 @@ mod tests {
     use super::*;
 
     #[test]
+    fn players_lose_number_and_velocity_with_distance() {
+        use goalmine_core::{PlayerId, Profile, Side};
+        let mut w = World::new(Profile::v19(), 1).unwrap();
+        w.team_names = ["A".into(), "B".into()];
+        let me = PlayerId::new(Side::Left, 1);
+        let (near, far, keeper) = (PlayerId::new(Side::Right, 2), PlayerId::new(Side::Right, 3), PlayerId::new(Side::Right, 1));
+        for (id, pos, body) in [(me, (0.0, 0.0), 0.0), (near, (10.0, 0.0), 90.0), (far, (45.0, 20.0), 0.0), (keeper, (0.0, 2.0), 0.0)] {
+            w.connect(id, id == keeper);
+            let p = w.player_mut(id);
+            p.pos = Vec2::new(pos.0, pos.1);
+            p.body = f64::to_radians(body);
+        }
+        let slots: Vec<Slot> = (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect();
+        let marks = landmarks(&w.profile.server);
+        let mut out = Vec::new();
+        see(&mut out, &w, &slots, me.index(), &marks, &ObservationLengths::v19(), &mut Rng::new(5));
+        let text = String::from_utf8(out).unwrap();
+        // 10 m: everything; dist quantised in log space, body 90 deg relative to mine.
+        assert!(text.contains(" ((p \"B\" 2) 10 0 0 0 90 90)"), "{text}");
+        // 49 m: beyond unum_too_far_length (40): team only, no velocity.
+        let d = seen_distance(Vec2::new(45.0, 20.0).norm(), Vec2::new(45.0, 20.0).norm(), 0.1);
+        let dir = (Vec2::new(45.0, 20.0).angle().to_degrees()).round_ties_even();
+        let mut expect = Vec::new();
+        push_tenths(&mut expect, d);
+        assert!(text.contains(&format!(" ((p \"B\") {} {dir})", String::from_utf8(expect).unwrap())), "{text}");
+        // 2 m behind the cone edge (90 deg off, cone 120): within visible_distance, anonymous.
+        assert!(text.contains(" ((P) 2 90)"), "{text}");
+    }
+
+    #[test]
     fn tenths_print_as_the_general_formatter_does() {
         for k in -20000i64..20000 {
             let v = quantize(k as f64 * 0.1 + 0.01, 0.1);

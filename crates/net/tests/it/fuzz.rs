@@ -43,6 +43,32 @@ proptest! {
     }
 
     #[test]
+    fn coach_commands_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..120), text in command_like(), unum in 0u8..=14) {
+        use goalmine_net::server::audio::CoachAudio;
+        use goalmine_net::server::coach::{online_coach_command, trainer_command, CoachConn};
+        use goalmine_net::server::socket::ClientSocket;
+        let mut world = World::new(Profile::v19(), 1).unwrap();
+        world.connect_all();
+        world.team_names = ["A".into(), "B".into()];
+        let peer = std::net::UdpSocket::bind("127.0.0.1:0").unwrap().local_addr().unwrap();
+        let socket = ClientSocket::open(peer, peer).unwrap();
+        let mut conn = CoachConn::new(socket, 19, Some(Side::Left));
+        let mut audio = CoachAudio::default();
+        let mut reply = Vec::new();
+        let inputs = [
+            String::from_utf8_lossy(&bytes).into_owned(),
+            String::from_utf8_lossy(&text).into_owned(),
+            format!("(change_player_type A {unum} {unum})"),
+            format!("(move (player B {unum}) 1 2 3 4 5)"),
+            format!("(change_player_type {unum} {unum})"),
+        ];
+        for input in inputs {
+            let _ = trainer_command(&input, &mut conn, &mut world, &mut audio, &mut (), &mut reply);
+            let _ = online_coach_command(&input, &mut conn, &mut world, &mut audio, &mut reply);
+        }
+    }
+
+    #[test]
     fn inits_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..200), text in command_like()) {
         for input in [&bytes, &text] {
             let _ = init::parse_player_port(input);
