@@ -74,9 +74,37 @@ pub fn landmarks(sp: &ServerParams) -> Vec<Landmark> {
 }
 
 /// `exp(rint(ln(x + EPS) / q) * q)`: rcssserver's quantisation in log space.
+/// The `exp` of the default steps (0.1, 0.01) comes from a table of the same
+/// values, built once.
 pub fn qlog(x: f64, q: f64) -> f64 {
-    math::exp((math::ln(x + EPS) / q).round_ties_even() * q)
+    let k = (math::ln(x + EPS) / q).round_ties_even();
+    let tables = EXP_TABLES.get_or_init(|| [ExpTable::new(0.1), ExpTable::new(0.01)]);
+    tables.iter().find(|t| t.step == q).and_then(|t| t.get(k)).unwrap_or_else(|| math::exp(k * q))
 }
+
+/// `exp(k * step)` for the whole numbers k a distance on the pitch can give.
+struct ExpTable {
+    step: f64,
+    values: Vec<f64>,
+}
+
+/// The lowest k of a table: ln(EPS) / 0.01 is about -2303.
+const EXP_TABLE_LOW: i64 = -2400;
+
+impl ExpTable {
+    fn new(step: f64) -> Self {
+        // Up to ln(1000 m) / step.
+        let high = (math::ln(1000.0) / step).ceil() as i64;
+        ExpTable { step, values: (EXP_TABLE_LOW..=high).map(|k| math::exp(k as f64 * step)).collect() }
+    }
+
+    fn get(&self, k: f64) -> Option<f64> {
+        let i = k as i64 - EXP_TABLE_LOW;
+        (i >= 0).then(|| self.values.get(i as usize).copied()).flatten()
+    }
+}
+
+static EXP_TABLES: std::sync::OnceLock<[ExpTable; 2]> = std::sync::OnceLock::new();
 
 /// `rint(v / step) * step`.
 fn quantize(v: f64, step: f64) -> f64 {
@@ -106,10 +134,16 @@ pub fn push_tenths(out: &mut Vec<u8>, v: f64) {
         out.push(b'0');
         return;
     }
-    let _ = write!(out, "{}{}", if tenths < 0 { "-" } else { "" }, tenths.unsigned_abs() / 10);
+    let start = out.len();
+    push_int(out, tenths / 10);
+    out.remove(start);
+    if tenths < 0 && tenths / 10 == 0 {
+        out.insert(start, b'-');
+    }
     let frac = tenths.unsigned_abs() % 10;
     if frac != 0 {
-        let _ = write!(out, ".{frac}");
+        out.push(b'.');
+        out.push(b'0' + frac as u8);
     }
 }
 
@@ -147,6 +181,10 @@ struct Eye {
     pos: Vec2,
     vel: Vec2,
     head: f64,
+    /// The head direction as a unit vector, and the cosine of a cone a
+    /// little wider than the view cone: objects outside it skip the atan2.
+    head_unit: Vec2,
+    cos_outer: f64,
     focus: Vec2,
     half_cone: f64,
     high: bool,
@@ -164,10 +202,38 @@ impl Eye {
         let rel = pos - self.pos;
         Sight { d: rel.norm(), dir_rad: normalize_angle(rel.angle() - self.head), rel }
     }
+
+    /// Whether an object at `pos` is certainly neither in the cone nor close
+    /// (the exact test in [`visibility`] decides everything else).
+    fn surely_unseen(&self, pos: Vec2, visible_distance: f64) -> bool {
+        let rel = pos - self.pos;
+        let d = rel.norm();
+        d > visible_distance && rel.dot(self.head_unit) < d * self.cos_outer
+    }
+}
+
+/// ` N` for an integer, without the formatting machinery.
+fn push_int(out: &mut Vec<u8>, v: i64) {
+    out.push(b' ');
+    if v < 0 {
+        out.push(b'-');
+    }
+    let mut digits = [0u8; 20];
+    let mut n = v.unsigned_abs();
+    let mut k = digits.len();
+    loop {
+        k -= 1;
+        digits[k] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&digits[k..]);
 }
 
 fn push_dir(out: &mut Vec<u8>, rad: f64) {
-    let _ = write!(out, " {}", rad.to_degrees().round_ties_even() as i64);
+    push_int(out, rad.to_degrees().round_ties_even() as i64);
 }
 
 /// Appends ` dist_chg dir_chg` for an object moving at `vel`.
@@ -212,17 +278,23 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
     let p = &world.players[me];
     let slot = &slots[me];
     let head = p.body + p.neck;
+    let half_cone = (p.view_width / 2.0).to_radians();
     let eye = Eye {
         pos: p.pos,
         vel: p.vel,
         head,
+        head_unit: Vec2::polar(1.0, head),
+        cos_outer: if half_cone + 0.01 >= PI { -2.0 } else { math::cos(half_cone + 0.01) },
         focus: p.pos + Vec2::polar(slot.focus.0, head + slot.focus.1.to_radians()),
-        half_cone: (p.view_width / 2.0).to_radians(),
+        half_cone,
         high: p.view_quality == ViewQuality::High,
     };
     out.clear();
     let _ = write!(out, "(see {}", world.time);
     for m in marks {
+        if eye.surely_unseen(m.pos, sp.visible_distance) {
+            continue;
+        }
         let s = eye.sight(m.pos);
         let close = match visibility(&s, &eye, obs.flag_max, sp.visible_distance) {
             Seen::No => continue,
@@ -234,7 +306,9 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
             (true, false) => "F",
             (false, _) => m.name,
         };
-        let _ = write!(out, " (({name})");
+        out.extend_from_slice(b" ((");
+        out.extend_from_slice(name.as_bytes());
+        out.push(b')');
         if !eye.high {
             push_dir(out, s.dir_rad);
             out.push(b')');
@@ -269,7 +343,7 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
         out.push(b')');
     }
     for (k, q) in world.players.iter().enumerate() {
-        if k == me || !q.enabled {
+        if k == me || !q.enabled || eye.surely_unseen(q.pos, sp.visible_distance) {
             continue;
         }
         let s = eye.sight(q.pos);
@@ -416,6 +490,17 @@ mod tests {
             push_tenths(&mut a, v);
             push_float(&mut b, v);
             assert_eq!(a, b, "{v}");
+        }
+    }
+
+    #[test]
+    fn the_exp_table_gives_the_same_bits() {
+        for i in 0..20000 {
+            let x = i as f64 * 0.0137;
+            for q in [0.1, 0.01] {
+                let direct = math::exp((math::ln(x + EPS) / q).round_ties_even() * q);
+                assert_eq!(qlog(x, q).to_bits(), direct.to_bits(), "{x} {q}");
+            }
         }
     }
 
