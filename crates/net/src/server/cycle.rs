@@ -68,9 +68,11 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
                 }
                 continue;
             }
+            auto_kick_off(st);
             sense(st);
             think_and_wait(st, stop)?;
         } else {
+            auto_kick_off(st);
             sense(st);
             while Instant::now() < next_step {
                 if stop() {
@@ -82,7 +84,6 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
             }
             next_step += step_interval(&st.world);
         }
-        auto_kick_off(st);
         step(st, &mut frame);
     }
 }
@@ -142,13 +143,21 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
 }
 
 /// rcssserver's auto mode: kick off once the players are in and
-/// `kick_off_wait` cycles have passed in before_kick_off.
+/// `kick_off_wait` cycles have passed in before_kick_off. Checked after a
+/// step and before the sensors, so that the players see the kick-off mode
+/// before they act (as in-process matches do).
 fn auto_kick_off(st: &mut Stadium) {
     if !st.config.auto || st.world.play_mode != PlayMode::BeforeKickOff {
         return;
     }
     let wait = st.world.profile.server.kick_off_wait.max(0) as u32;
-    if st.world.referee.before_kick_off_steps >= wait && st.connected() > 0 && st.players_in() {
+    if st.all_in_at.is_none() && st.connected() > 0 && st.players_in() {
+        st.all_in_at = Some(st.world.stats.steps);
+    }
+    // kick_off_wait counts from when the players are in (the first half) and
+    // from the start of before_kick_off (every half).
+    let since_all_in = st.all_in_at.map_or(0, |at| st.world.stats.steps - at);
+    if st.world.referee.before_kick_off_steps >= wait && since_all_in >= u64::from(wait) && st.connected() > 0 {
         let mut sink = CallSink { calls: &mut st.calls };
         trainer::start(&mut st.world, &mut sink);
         announce_calls(st);

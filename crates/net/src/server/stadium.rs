@@ -70,6 +70,8 @@ pub(crate) struct Stadium {
     pub sensor_rng: Rng,
     /// Logical time of the asynchronous visual timer, in half milliseconds.
     pub visual_clock: u64,
+    /// Auto mode: the step count when the players were in.
+    pub all_in_at: Option<u64>,
     /// Auto mode kicks off with fewer than the expected players after this.
     pub connect_deadline: std::time::Instant,
 }
@@ -169,6 +171,7 @@ impl Stadium {
             coach_to_hear: CoachAudio::default(),
             sensor_rng,
             visual_clock: 0,
+            all_in_at: None,
             connect_deadline: std::time::Instant::now() + std::time::Duration::from_millis(50) * proto_connect_wait,
         })
     }
