@@ -3,6 +3,7 @@
 mod bad_input;
 mod coach;
 mod determinism;
+mod fullstate;
 mod fuzz;
 mod handshake;
 mod monitor;
