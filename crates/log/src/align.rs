@@ -4,7 +4,14 @@
 use crate::rcg::Rcg;
 use crate::rcl::{Command, Rcl, RclEvent, Sender};
 use goalmine_core::{BodyCommand, PlayerId};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
+use std::ops::RangeInclusive;
+
+/// The times of the commands that can have made a kick shown at `show_time`
+/// (the show with the KICK bit): [T-2, T], i.e. T-1 within one cycle.
+pub fn kick_command_window(show_time: u32) -> RangeInclusive<u32> {
+    show_time.saturating_sub(2)..=show_time
+}
 
 /// One successful kick seen in the rcg and the rcl command that made it.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,10 +72,11 @@ pub fn align_kicks(rcg: &Rcg, rcl: &Rcl) -> Vec<KickMatch> {
         let mut m = KickMatch { frame_index: fi, show_time: t, player: pid, rcl_index: None, command_time: None, power_dir: None };
         if let Some(list) = cmds.get(&pid) {
             let c = cursor.entry(pid).or_insert(0);
-            while *c < list.len() && list[*c].1 + 2 < t {
+            let window = kick_command_window(t);
+            while *c < list.len() && list[*c].1 < *window.start() {
                 *c += 1;
             }
-            if *c < list.len() && list[*c].1 <= t {
+            if *c < list.len() && window.contains(&list[*c].1) {
                 let (i, ct, p, d) = list[*c];
                 m.rcl_index = Some(i);
                 m.command_time = Some(ct);
@@ -79,4 +87,30 @@ pub fn align_kicks(rcg: &Rcg, rcl: &Rcl) -> Vec<KickMatch> {
         out.push(m);
     }
     out
+}
+
+/// The ball commands of an rcl, `(kick ...)` and `(tackle ...)` (the first
+/// body command of each player line), by team name, shirt number and time:
+/// what confirms a kick found in a game log streamed without its frames kept.
+#[derive(Debug, Clone, Default)]
+pub struct BallCommands {
+    sent: HashSet<(u32, String, u8)>,
+}
+
+impl BallCommands {
+    pub fn of(rcl: &Rcl) -> Self {
+        let mut sent = HashSet::new();
+        for e in &rcl.entries {
+            if let Some((team, unum, BodyCommand::Kick { .. } | BodyCommand::Tackle { .. })) = e.body_command() {
+                sent.insert((e.time, team.to_string(), unum));
+            }
+        }
+        BallCommands { sent }
+    }
+
+    /// Whether player `unum` of `team` sent a kick or tackle that can have
+    /// made a kick shown at `show_time` ([`kick_command_window`]).
+    pub fn confirm(&self, team: &str, unum: u8, show_time: u32) -> bool {
+        kick_command_window(show_time).any(|t| self.sent.contains(&(t, team.to_string(), unum)))
+    }
 }

@@ -28,7 +28,7 @@ pub mod rcg;
 pub mod rcl;
 pub mod record;
 
-pub use align::{align_kicks, KickMatch};
+pub use align::{align_kicks, kick_command_window, BallCommands, KickMatch};
 pub use error::{Location, LogError, Warning};
 pub use info::{GoalInfo, LogInfo};
 pub use input::Source;

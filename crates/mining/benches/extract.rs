@@ -6,7 +6,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use goalmine_core::{Frame, PlayerId, Profile, Side, Vec2};
 use goalmine_log::{RcgReader, ReadOptions, Record};
-use goalmine_mining::{shot_features_for_kicks, shot_features_into, DetectorOptions, ShotContext, ShotDetector, N_FEATURES};
+use goalmine_mining::{extract_log, shot_features_for_kicks, shot_features_into, DetectorOptions, ExtractOptions, ShotContext, ShotDetector, N_FEATURES};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -19,22 +19,9 @@ fn read_only(path: &Path) -> usize {
     RcgReader::open(path, ReadOptions::default()).unwrap().filter(|r| matches!(r, Ok(Record::Show(_)))).count()
 }
 
-fn read_and_detect(path: &Path) -> (usize, usize) {
-    let mut reader = RcgReader::open(path, ReadOptions::default()).unwrap();
-    let mut det: Option<ShotDetector> = None;
-    let mut shows = 0;
-    while let Some(r) = reader.next() {
-        if let Ok(Record::Show(f)) = r {
-            let d = det.get_or_insert_with(|| {
-                let h = reader.header();
-                let p = h.profile();
-                ShotDetector::new(&p, DetectorOptions::default()).with_player_types(h.player_types.clone())
-            });
-            d.push_owned(f);
-            shows += 1;
-        }
-    }
-    (shows, det.unwrap().finish().shots.len())
+fn read_and_detect(path: &Path) -> (u64, usize) {
+    let found = extract_log(&path.display().to_string(), &ExtractOptions::default()).unwrap();
+    (found.frames, found.shots.len())
 }
 
 fn bench(c: &mut Criterion) {

@@ -11,12 +11,15 @@
 //!   calls in a match when it weighs a target.
 //! * [`ShotTable`]: [`ShotRecord`] rows as columns, for the Parquet writer
 //!   (log extraction and live tournaments alike).
+//! * [`extract_log`] / [`extract_logs`]: game logs -> detector -> tables, on
+//!   worker threads, each log's kicks confirmed by the rcl beside it.
 //!
-//! Depends on goalmine-core only: the engine knows nothing of shots, and
-//! mining knows nothing of the engine.
+//! Depends on goalmine-core and goalmine-log only: the engine knows nothing
+//! of shots, and mining knows nothing of the engine.
 
 mod context;
 mod detector;
+mod extract;
 mod features;
 mod record;
 mod scene;
@@ -24,6 +27,7 @@ mod table;
 
 pub use context::{normal_cdf, SigmaModel, ShotContext};
 pub use detector::{DetectorOptions, Detections, ShotDetector, DEFAULT_MIN_GOAL_LINE_SPEED};
+pub use extract::{extract_log, extract_logs, match_id, rcl_beside, ExtractOptions, LogShots, RclCheck};
 pub use features::{
     shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
     PAPER_FEATURE_NAMES,

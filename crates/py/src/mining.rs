@@ -3,18 +3,14 @@
 
 use crate::detach;
 use crate::error::Error;
-use goalmine_core::{BodyCommand, Profile};
+use goalmine_core::Profile;
 use goalmine_engine::lab;
-use goalmine_log::{read_rcl_with, LogError, RcgReader, ReadOptions, Record};
+use goalmine_log::LogError;
 use goalmine_mining::{
-    DetectorOptions, Provenance, ShotDetector, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
+    extract_logs, DetectorOptions, ExtractOptions, LogShots, ShotDetector, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use std::collections::HashSet;
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
 
 /// The shot variables' names, in column order.
 #[pyfunction]
@@ -34,122 +30,15 @@ pub fn feature_table() -> Vec<(&'static str, &'static str, &'static str, bool)> 
     FEATURES.iter().map(|f| (f.name, f.unit, f.doc, f.paper)).collect()
 }
 
-/// What one log gave.
-struct FileResult {
-    path: String,
-    shots: ShotTable,
-    blocked: ShotTable,
-    frames: u64,
-    goals: u32,
-    warnings: Vec<String>,
-    error: Option<String>,
-    profile: String,
-    /// The command log beside the game log, if any, and how many detected
-    /// kicks (shots and blocked) it confirms: a `(kick ...)` or `(tackle ...)`
-    /// by the kicker at the kick cycle (+-1).
-    rcl: Option<String>,
-    rcl_confirmed: usize,
-}
-
-/// `20261213191635-HELIOS_A_3-vs-HELIOS_B_3` for `.../20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz`.
-fn match_id(path: &str) -> String {
-    let name = Path::new(path).file_name().map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned());
-    let name = name.strip_suffix(".gz").unwrap_or(&name);
-    name.strip_suffix(".rcg").unwrap_or(name).to_string()
-}
-
-/// Kok's sigma for a log's profile: Kok's fit, or the engine's one refit
-/// (`lab::refit_kok_sigma`, measured once per profile per process and shared
-/// with the teams' `refit` shoot policies).
+/// Kok's sigma for a log's profile: Kok's fit, or the engine's one kick-noise
+/// fit (measured once per profile per process and shared with the teams'
+/// `refit` shoot policies).
 fn sigma_for(profile: &Profile, refit: bool) -> SigmaModel {
     if !refit {
         return SigmaModel::KOK;
     }
     let (a, d_max) = lab::refit_kok_sigma(profile);
     SigmaModel { a, d_max }
-}
-
-fn extract_one(path: &str, opts: DetectorOptions, lenient: bool, refit: bool) -> Result<FileResult, LogError> {
-    let mut reader = RcgReader::open(path, ReadOptions { lenient, ..ReadOptions::default() })?;
-    let mut det: Option<ShotDetector> = None;
-    let mut teams: [Option<String>; 2] = [None, None];
-    let mut goals = 0;
-    let mut last_mode = goalmine_core::PlayMode::BeforeKickOff;
-    while let Some(rec) = reader.next() {
-        match rec? {
-            Record::Show(f) => {
-                let d = det.get_or_insert_with(|| {
-                    let h = reader.header();
-                    let profile = h.profile();
-                    let opts = DetectorOptions { sigma: sigma_for(&profile, refit), ..opts };
-                    ShotDetector::new(&profile, opts).with_player_types(h.player_types.clone())
-                });
-                if f.play_mode != last_mode && f.play_mode.is_goal() {
-                    goals += 1;
-                }
-                last_mode = f.play_mode;
-                d.push_owned(f);
-            }
-            Record::Team(t) => {
-                for (slot, name) in teams.iter_mut().zip(t.names) {
-                    if name.is_some() {
-                        *slot = name;
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    let warnings = reader.warnings().iter().map(|w| w.to_string()).collect();
-    let (frames, profile, found) = match det {
-        Some(d) => (d.frames_seen(), d.profile().name.clone(), d.finish()),
-        None => (0, reader.header().profile().name, Default::default()),
-    };
-    let from = Provenance {
-        source: path.to_string(),
-        match_id: match_id(path),
-        left_team: teams[0].clone().unwrap_or_default(),
-        right_team: teams[1].clone().unwrap_or_default(),
-        profile: profile.clone(),
-    };
-    let mut shots = ShotTable::new();
-    shots.extend(&found.shots, &from);
-    let mut blocked = ShotTable::new();
-    blocked.extend(&found.blocked, &from);
-    let (rcl, rcl_confirmed) = confirm_with_rcl(path, &[&shots, &blocked]);
-    Ok(FileResult { path: path.to_string(), shots, blocked, frames, goals, warnings, error: None, profile, rcl, rcl_confirmed })
-}
-
-/// `x.rcg.gz` -> `x.rcl.gz` (or `x.rcl`), when it exists.
-fn rcl_beside(path: &str) -> Option<std::path::PathBuf> {
-    let p = Path::new(path);
-    let name = p.file_name()?.to_string_lossy().into_owned();
-    let stem = name.strip_suffix(".gz").unwrap_or(&name).strip_suffix(".rcg")?;
-    [format!("{stem}.rcl.gz"), format!("{stem}.rcl")].into_iter().map(|n| p.with_file_name(n)).find(|c| c.is_file())
-}
-
-/// Reads the rcl beside a log (leniently; a broken rcl confirms nothing)
-/// and counts the detected kicks it has a kick or tackle command for.
-fn confirm_with_rcl(path: &str, tables: &[&ShotTable]) -> (Option<String>, usize) {
-    let Some(rcl_path) = rcl_beside(path) else { return (None, 0) };
-    let Ok(rcl) = read_rcl_with(&rcl_path, ReadOptions::lenient()) else { return (Some(rcl_path.display().to_string()), 0) };
-    let mut kicks: HashSet<(u32, &str, u8)> = HashSet::new();
-    for e in &rcl.entries {
-        if let Some((team, unum, BodyCommand::Kick { .. } | BodyCommand::Tackle { .. })) = e.body_command() {
-            kicks.insert((e.time, team, unum));
-        }
-    }
-    let mut confirmed = 0;
-    for t in tables {
-        for i in 0..t.len() {
-            let team = if t.side[i] == "l" { &t.left_team[i] } else { &t.right_team[i] };
-            let unum = t.shooter_unum[i] as u8;
-            let c = t.cycle[i].max(0) as u32;
-            let found = [c, c.saturating_sub(1), c + 1].iter().any(|&tc| kicks.contains(&(tc, team.as_str(), unum)));
-            confirmed += usize::from(found);
-        }
-    }
-    (Some(rcl_path.display().to_string()), confirmed)
 }
 
 /// A [`ShotTable`] as `{column: list}` in the dataset's names, what
@@ -216,70 +105,50 @@ pub fn extract_files<'py>(
     if !min_goal_line_speed.is_finite() {
         return Err(Error::Choice { arg: "min_goal_line_speed", found: min_goal_line_speed.to_string(), expected: &["a finite number (0: off)"] }.into());
     }
-    let opts = DetectorOptions { margin, min_kick_speed, min_goal_line_speed, ..DetectorOptions::default() };
-    let total = paths.len();
-    let workers = if workers == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { workers }.clamp(1, total.max(1));
-    let results = detach::run(py, move || -> Result<Vec<FileResult>, Error> {
-        let next = AtomicUsize::new(0);
-        let (tx, rx) = mpsc::channel::<(usize, FileResult)>();
-        let mut out: Vec<Option<FileResult>> = (0..total).map(|_| None).collect();
-        std::thread::scope(|s| {
-            for _ in 0..workers {
-                let tx = tx.clone();
-                let (next, paths) = (&next, &paths);
-                s.spawn(move || loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(path) = paths.get(i) else { break };
-                    let r = extract_one(path, opts, lenient, refit).unwrap_or_else(|e| FileResult {
-                        path: path.clone(),
-                        shots: ShotTable::new(),
-                        blocked: ShotTable::new(),
-                        frames: 0,
-                        goals: 0,
-                        warnings: vec![],
-                        error: Some(e.to_string()),
-                        profile: String::new(),
-                        rcl: None,
-                        rcl_confirmed: 0,
-                    });
-                    if tx.send((i, r)).is_err() {
-                        break;
-                    }
+    let detector = DetectorOptions { margin, min_kick_speed, min_goal_line_speed, ..DetectorOptions::default() };
+    let paths_in = paths.clone();
+    let workers = if workers == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { workers };
+    let results = detach::run(py, move || -> Result<Vec<Result<LogShots, LogError>>, Error> {
+        let sigma = move |p: &Profile| sigma_for(p, refit);
+        let opts = ExtractOptions { detector, lenient, sigma: &sigma };
+        let mut report = |done: usize, total: usize, path: &str| {
+            if let Some(cb) = &progress {
+                // Progress is cosmetic: a failing callback must not stop the extraction.
+                Python::attach(|py| {
+                    let _ = cb.call1(py, (done, total, path));
                 });
             }
-            drop(tx);
-            for (done, (i, r)) in rx.iter().enumerate() {
-                if let Some(cb) = &progress {
-                    let path = r.path.clone();
-                    // Progress is cosmetic: a failing callback must not stop the extraction.
-                    Python::attach(|py| {
-                        let _ = cb.call1(py, (done + 1, total, path));
-                    });
-                }
-                out[i] = Some(r);
-            }
-        });
-        Ok(out.into_iter().flatten().collect())
+        };
+        Ok(extract_logs(&paths_in, &opts, workers, &mut report))
     })?;
     let mut shots = ShotTable::new();
     let mut blocked = ShotTable::new();
     let files = PyList::empty(py);
-    for r in results {
+    for (path, r) in paths.iter().zip(results) {
         let d = PyDict::new(py);
-        d.set_item("path", &r.path)?;
-        d.set_item("shots", r.shots.len())?;
-        d.set_item("goals_in_shots", r.shots.goal.iter().filter(|&&g| g == 1).count())?;
-        d.set_item("blocked", r.blocked.len())?;
-        d.set_item("frames", r.frames)?;
-        d.set_item("goals", r.goals)?;
-        d.set_item("profile", &r.profile)?;
-        d.set_item("warnings", &r.warnings)?;
-        d.set_item("error", &r.error)?;
-        d.set_item("rcl", &r.rcl)?;
-        d.set_item("rcl_confirmed", r.rcl_confirmed)?;
+        d.set_item("path", path)?;
+        let empty = ShotTable::new();
+        let (found, error) = match &r {
+            Ok(found) => (Some(found), None),
+            Err(e) => (None, Some(e.to_string())),
+        };
+        let (shots_of, blocked_of) = found.map_or((&empty, &empty), |f| (&f.shots, &f.blocked));
+        let rcl = found.and_then(|f| f.rcl.as_ref());
+        d.set_item("shots", shots_of.len())?;
+        d.set_item("goals_in_shots", shots_of.goal.iter().filter(|&&g| g == 1).count())?;
+        d.set_item("blocked", blocked_of.len())?;
+        d.set_item("frames", found.map_or(0, |f| f.frames))?;
+        d.set_item("goals", found.map_or(0, |f| f.goals))?;
+        d.set_item("profile", found.map_or("", |f| f.profile.as_str()))?;
+        d.set_item("warnings", found.map_or(&[][..], |f| f.warnings.as_slice()))?;
+        d.set_item("error", error)?;
+        d.set_item("rcl", rcl.map(|c| c.path.display().to_string()))?;
+        d.set_item("rcl_confirmed", rcl.map_or(0, |c| c.confirmed))?;
+        if let Ok(found) = r {
+            shots.append(found.shots);
+            blocked.append(found.blocked);
+        }
         files.append(d)?;
-        shots.append(r.shots);
-        blocked.append(r.blocked);
     }
     let d = PyDict::new(py);
     d.set_item("shots", shot_table_dict(py, &shots)?)?;
