@@ -24,10 +24,17 @@
 //! the ball's displacement from show T to T+1, which is show T+1's velocity
 //! divided by `ball_decay` (rcss-physics.md 3).
 
+mod follow;
+mod judge;
+
 use crate::context::{ShotContext, SigmaModel};
 use crate::features::shot_features;
-use crate::record::{Outcome, ShotRecord, Touch, TouchKind};
-use goalmine_core::{pitch, state, Frame, PlayMode, PlayerId, PlayerState, PlayerType, Profile, Side, Vec2};
+use crate::record::{Fate, KickFate, Outcome, ShotRecord, Touch, TouchKind};
+use goalmine_core::{Frame, PlayMode, PlayerId, PlayerType, Profile, Side, Vec2};
+use judge::{
+    caught_in_kick_step, collision, goal_line_speed, goal_x, path_crossing, resolve, same_step_outcome, scored_in_kick_step, Direction, Flight, Kicks,
+    Resolution,
+};
 
 /// The default of [`DetectorOptions::min_goal_line_speed`] (m/cycle).
 pub const DEFAULT_MIN_GOAL_LINE_SPEED: f64 = 0.5;
@@ -82,17 +89,15 @@ pub struct Detections {
     pub shots: Vec<ShotRecord>,
     /// Goal-directed kicks that were blocked, deflected or interrupted.
     pub blocked: Vec<ShotRecord>,
+    /// The kicks asked for with [`ShotDetector::follow`], in that order.
+    pub fates: Vec<KickFate>,
 }
 
-/// A candidate in flight.
+/// A candidate in flight: its record and its ball's flight.
 #[derive(Debug, Clone)]
 struct Pending {
     rec: ShotRecord,
-    /// The side whose goal the ball is heading for.
-    goal_side: Side,
-    /// The kick was at the kicker's own goal (an own goal if the other side scores).
-    own_goal_direction: bool,
-    flight: u32,
+    flight: Flight,
 }
 
 /// Blocked kicks wait here until play stops, to learn whether the ball still
@@ -112,6 +117,10 @@ pub struct ShotDetector {
     prev: Option<Box<Frame>>,
     pending: Option<Pending>,
     watched: Vec<Watched>,
+    /// Followed kicks (indices into `out.fates`) the next frame shows.
+    to_follow: Vec<usize>,
+    /// Followed kicks in flight.
+    following: Vec<(usize, Flight)>,
     out: Detections,
     frames: u64,
 }
@@ -127,6 +136,8 @@ impl ShotDetector {
             prev: None,
             pending: None,
             watched: Vec::new(),
+            to_follow: Vec::new(),
+            following: Vec::new(),
             out: Detections::default(),
             frames: 0,
         }
@@ -161,6 +172,7 @@ impl ShotDetector {
             (*prev).clone_from(frame);
             self.prev = Some(prev);
         } else {
+            self.no_kick_in_first(frame);
             self.prev = Some(Box::new(frame.clone()));
         }
     }
@@ -171,6 +183,8 @@ impl ShotDetector {
         self.frames += 1;
         if let Some(prev) = self.prev.take() {
             self.step(&prev, &frame);
+        } else {
+            self.no_kick_in_first(&frame);
         }
         self.prev = Some(frame);
     }
@@ -185,9 +199,10 @@ impl ShotDetector {
         std::mem::take(&mut self.out.blocked)
     }
 
-    /// Takes everything resolved so far.
+    /// Takes the shots and blocked kicks resolved so far (the followed
+    /// kicks stay, for [`ShotDetector::finish`]).
     pub fn drain(&mut self) -> Detections {
-        std::mem::take(&mut self.out)
+        Detections { shots: self.take_shots(), blocked: self.take_blocked(), fates: Vec::new() }
     }
 
     /// Ends the stream: a kick still in flight is interrupted (end of stream),
@@ -195,7 +210,7 @@ impl ShotDetector {
     pub fn finish(mut self) -> Detections {
         let cycle = self.prev.as_ref().map_or(0, |f| f.time);
         if let Some(p) = self.pending.take() {
-            if !p.own_goal_direction {
+            if !p.flight.own_goal_direction {
                 let mut rec = p.rec;
                 rec.outcome = Outcome::Interrupted;
                 rec.outcome_cycle = cycle;
@@ -206,6 +221,13 @@ impl ShotDetector {
         for w in self.watched.drain(..) {
             self.out.blocked.push(w.rec);
         }
+        let end = Fate::Ended { outcome: Outcome::Interrupted, touch: Some(Touch { kind: TouchKind::EndOfStream, by: None, cycle }), end_mode: None };
+        for (i, _) in std::mem::take(&mut self.following) {
+            self.settle(i, end, cycle);
+        }
+        for i in std::mem::take(&mut self.to_follow) {
+            self.settle(i, Fate::NoKick, cycle);
+        }
         self.out.blocked.sort_by_key(|r| (r.cycle, r.stoppage));
         self.out
     }
@@ -214,8 +236,8 @@ impl ShotDetector {
         self.watch(prev, f);
         let kickers = Kicks::of(prev, f);
         if let Some(mut p) = self.pending.take() {
-            p.flight += 1;
-            match self.resolve(&p, prev, f, &kickers) {
+            p.flight.cycles += 1;
+            match resolve(&self.opts, &p.flight, prev, f, &kickers) {
                 Resolution::Open => self.pending = Some(p),
                 Resolution::Superseded => {}
                 Resolution::Ends(outcome, touch, end_mode) => self.close(p, outcome, touch, end_mode, f.time),
@@ -227,10 +249,11 @@ impl ShotDetector {
         let mut best: Option<Pending> = None;
         for &k in kickers.ids() {
             let Some(cand) = self.candidate(prev, f, k) else { continue };
-            if best.as_ref().is_none_or(|b| b.own_goal_direction && !cand.own_goal_direction) {
+            if best.as_ref().is_none_or(|b| b.flight.own_goal_direction && !cand.flight.own_goal_direction) {
                 best = Some(cand);
             }
         }
+        self.follow_kicks(prev, f, &kickers);
         let Some(cand) = best else { return };
         if let Some(old) = self.pending.take() {
             self.close(old, Outcome::Blocked, Some(Touch { kind: TouchKind::Kick, by: Some(cand.rec.shooter), cycle: f.time }), None, f.time);
@@ -238,12 +261,12 @@ impl ShotDetector {
         // The kick's own step may already end it: the ball crossed the line
         // in one step (the kick frame shows the goal) or the goalie caught it
         // before it moved.
-        if let Some(outcome) = same_step_outcome(&cand, prev, f) {
+        if let Some(outcome) = same_step_outcome(&cand.flight, prev, f) {
             return self.close(cand, outcome, None, Some(f.play_mode), f.time);
         }
         // The ball may hit another player in the kick's own step.
         match collision(f, cand.rec.shooter) {
-            Some(by) if !cand.own_goal_direction => {
+            Some(by) if !cand.flight.own_goal_direction => {
                 let touch = Touch { kind: TouchKind::Collision, by: Some(by), cycle: f.time };
                 self.close(cand, Outcome::Blocked, Some(touch), None, f.time)
             }
@@ -251,71 +274,73 @@ impl ShotDetector {
         }
     }
 
-    /// A new candidate for a kick by `k` in show `f`, or None if the kick is
-    /// not goal-directed.
-    fn candidate(&self, prev: &Frame, f: &Frame, k: PlayerId) -> Option<Pending> {
+    /// How the kick by `k` shown in `f` heads: the ball's velocity just
+    /// after it (NaN when the frames do not show it), the goal it is nearest
+    /// to (the attacked one; in a shoot-out, the one in use), and, if the
+    /// kick is goal-directed by the detector's rule, the goal it is judged
+    /// against and whether that is the kicker's own.
+    fn direction(&self, prev: &Frame, f: &Frame, k: PlayerId) -> Direction {
         let sp = &self.profile.server;
         // The ball's displacement over the kick step is its velocity just
         // after the kick (rcss-physics.md 3: pos += v, then v *= decay), so
         // it equals show T+1's velocity / ball_decay in every format and
         // does not depend on a log's velocity fields.
-        let mut ball_vel = f.ball.pos - prev.ball.pos;
+        let ball_vel = f.ball.pos - prev.ball.pos;
         let reach = sp.goal_half_width() + self.opts.margin;
         let b = prev.ball.pos;
         // Whether the straight path of `v` crosses the goal line at global x = goal_x within reach.
-        let crosses = |goal_x: f64, v: Vec2| {
-            let towards = (goal_x - b.x) * v.x > 0.0;
-            towards && (b.y + (goal_x - b.x) * v.y / v.x).abs() <= reach
-        };
+        let crosses = |goal_x: f64, v: Vec2| path_crossing(b, v, goal_x).is_some_and(|y| y.abs() <= reach);
         let penalty = prev.play_mode.is_penalty() || f.play_mode.is_penalty();
         let attacked = k.side.opponent();
-        let goal_x = |side: Side| if side == Side::Right { pitch::HALF_LENGTH } else { -pitch::HALF_LENGTH };
         // The goal the ball is nearest to: in a shoot-out, the one in use.
         let nearer_goal = if penalty && (b.x > 0.0) != (attacked == Side::Right) { k.side } else { attacked };
-        let (goal_side, own_goal_direction) = if caught_in_kick_step(f, attacked) {
+        let unobserved = Vec2::new(f64::NAN, f64::NAN);
+        let judged = |ball_vel: Vec2, goal: Option<(Side, bool)>| Direction { ball_vel, nearer_goal, goal };
+        if caught_in_kick_step(f, attacked) {
             // The opposing goalie caught the ball in the kick's own step,
             // before it moved: the frame shows the ball placed in the
             // goalie's hands, so the kick's velocity was never observed. The
             // goalie can catch only in his penalty area: a kick at him there
             // is taken as goal-directed, and its velocity (hence every
             // variable of the kick: speed, direction, target...) is NaN.
-            ball_vel = Vec2::new(f64::NAN, f64::NAN);
-            (nearer_goal, false)
-        } else if scored_in_kick_step(prev, f, k.side) && !crosses(goal_x(nearer_goal), ball_vel) {
+            return judged(unobserved, Some((nearer_goal, false)));
+        }
+        if scored_in_kick_step(prev, f, k.side) && !crosses(goal_x(nearer_goal), ball_vel) {
             // A goal in the kick's own step whose frame shows the ball
             // moved elsewhere (a log whose server resets the ball on a
             // goal; the engine freezes it where it is, so the displacement
             // is the kick): the velocity is unobserved, as for a catch.
-            ball_vel = Vec2::new(f64::NAN, f64::NAN);
-            (nearer_goal, false)
-        } else {
-            let speed = ball_vel.norm();
-            if speed <= 0.0 || speed < self.opts.min_kick_speed {
-                return None;
-            }
-            let fast_enough = |goal_x: f64| {
-                let min = self.opts.min_goal_line_speed;
-                min <= 0.0 || speed - (1.0 - sp.ball_decay) * (goal_x - b.x).abs() * speed / ball_vel.x.abs() >= min
-            };
-            if crosses(goal_x(attacked), ball_vel) {
-                if !fast_enough(goal_x(attacked)) {
-                    return None;
-                }
-                (attacked, false)
-            } else if penalty && crosses(goal_x(k.side), ball_vel) {
-                // Shoot-outs use one goal for both teams.
-                if !fast_enough(goal_x(k.side)) {
-                    return None;
-                }
-                (k.side, false)
-            } else if crosses(goal_x(k.side), ball_vel) {
-                // Kicks at one's own goal keep the paper's rule: they count
-                // only when they end in it.
-                (k.side, true)
-            } else {
-                return None;
-            }
+            return judged(unobserved, Some((nearer_goal, false)));
+        }
+        let speed = ball_vel.norm();
+        if speed <= 0.0 || speed < self.opts.min_kick_speed {
+            return judged(ball_vel, None);
+        }
+        let fast_enough = |goal_x: f64| {
+            let min = self.opts.min_goal_line_speed;
+            min <= 0.0 || goal_line_speed(b, ball_vel, goal_x, sp.ball_decay) >= min
         };
+        let goal = if crosses(goal_x(attacked), ball_vel) {
+            fast_enough(goal_x(attacked)).then_some((attacked, false))
+        } else if penalty && crosses(goal_x(k.side), ball_vel) {
+            // Shoot-outs use one goal for both teams.
+            fast_enough(goal_x(k.side)).then_some((k.side, false))
+        } else if crosses(goal_x(k.side), ball_vel) {
+            // Kicks at one's own goal keep the paper's rule: they count
+            // only when they end in it.
+            Some((k.side, true))
+        } else {
+            None
+        };
+        judged(ball_vel, goal)
+    }
+
+    /// A new candidate for a kick by `k` in show `f`, or None if the kick is
+    /// not goal-directed.
+    fn candidate(&self, prev: &Frame, f: &Frame, k: PlayerId) -> Option<Pending> {
+        let Direction { ball_vel, goal: Some((goal_side, own_goal_direction)), .. } = self.direction(prev, f, k) else { return None };
+        let penalty = prev.play_mode.is_penalty() || f.play_mode.is_penalty();
+        let attacked = k.side.opponent();
         let ctx = ShotContext {
             frame: prev,
             shooter: k,
@@ -339,114 +364,11 @@ impl ShotDetector {
             end_mode: None,
             then_goal: false,
         };
-        Some(Pending { rec, goal_side, own_goal_direction, flight: 0 })
-    }
-
-    fn resolve(&self, p: &Pending, prev: &Frame, f: &Frame, kickers: &Kicks) -> Resolution {
-        let kicker = p.rec.shooter;
-        let defending = kicker.side.opponent();
-        if kickers.contains(kicker) {
-            return Resolution::Superseded;
-        }
-        // 1. Touches by other players in this step. The opposing goalie's
-        // collisions and fumbles (a failed catch) do not end a shot: the ball
-        // is still live and may be caught or go in.
-        for q in &f.players {
-            let id = q.id();
-            if id == kicker || !q.is_enabled() {
-                continue;
-            }
-            let their_goalie = q.is_goalie() && id.side == defending && !p.own_goal_direction;
-            let touch = |kind| Resolution::Ends(Outcome::Blocked, Some(Touch { kind, by: Some(id), cycle: f.time }), None);
-            if let Some(tackle) = kickers.by(id) {
-                return touch(if tackle { TouchKind::Tackle } else { TouchKind::Kick });
-            }
-            if q.caught() {
-                return if their_goalie { Resolution::Ends(Outcome::Caught, None, None) } else { touch(TouchKind::Catch) };
-            }
-            if their_goalie {
-                continue;
-            }
-            if q.has(state::CATCH) && q.has(state::CATCH_FAULT) && q.pos.dist(prev.ball.pos) < 2.5 {
-                return touch(TouchKind::Catch);
-            }
-            if q.has(COLLISION) {
-                return touch(TouchKind::Collision);
-            }
-        }
-        // 2. A goal by the score: also the shoot-out's deciding kick, after
-        // which the server goes straight to time_over.
-        let side = kicker.side;
-        if !p.own_goal_direction && goals(f, side) > goals(prev, side) {
-            return Resolution::Ends(Outcome::Goal, None, Some(f.play_mode));
-        }
-        if p.own_goal_direction && goals(f, defending) > goals(prev, defending) {
-            return Resolution::Ends(Outcome::OwnGoal, None, Some(f.play_mode));
-        }
-        // 3. Play-mode changes.
-        if f.play_mode != prev.play_mode {
-            if let Some(r) = self.mode_change(p, prev, f) {
-                return r;
-            }
-        }
-        // 4. A dead ball.
-        if f.play_mode == PlayMode::PlayOn
-            && (f.ball.vel.norm() < self.opts.stop_speed || p.flight > self.opts.max_flight)
-        {
-            return Resolution::Ends(Outcome::Interrupted, Some(Touch { kind: TouchKind::Stopped, by: None, cycle: f.time }), None);
-        }
-        Resolution::Open
-    }
-
-    fn mode_change(&self, p: &Pending, prev: &Frame, f: &Frame) -> Option<Resolution> {
-        use PlayMode::*;
-        let side = p.rec.shooter.side;
-        let mode = f.play_mode;
-        let ends = |o: Outcome, kind: Option<TouchKind>| {
-            Some(Resolution::Ends(o, kind.map(|kind| Touch { kind, by: None, cycle: f.time }), Some(mode)))
-        };
-        match mode {
-            PlayOn | PenaltyTakenL | PenaltyTakenR => None,
-            GoalL | GoalR => {
-                let scorer = mode.side();
-                if scorer == Some(side) && !p.own_goal_direction {
-                    ends(Outcome::Goal, None)
-                } else if scorer == Some(side.opponent()) && p.own_goal_direction {
-                    ends(Outcome::OwnGoal, None)
-                } else {
-                    ends(Outcome::Interrupted, Some(TouchKind::PlayStopped))
-                }
-            }
-            PenaltyScoreL | PenaltyScoreR if mode.side() == Some(side) => ends(Outcome::Goal, None),
-            PenaltyMissL | PenaltyMissR if mode.side() == Some(side) => ends(Outcome::PenaltyMiss, None),
-            // Over the goal line: a goal kick, or a corner when the goalie
-            // (whose touches do not end a shot) touched the ball last.
-            GoalKickL | GoalKickR | CornerKickL | CornerKickR
-                if mode.side() == Some(if matches!(mode, CornerKickL | CornerKickR) { side } else { side.opponent() })
-                    && !p.own_goal_direction =>
-            {
-                // Where the ball crossed: its last in-play position and velocity.
-                let s = if p.goal_side == Side::Right { 1.0 } else { -1.0 };
-                let (b, v) = (prev.ball.pos * s, prev.ball.vel * s);
-                let y = if v.x.abs() > 1e-9 { b.y + (pitch::HALF_LENGTH - b.x) * v.y / v.x } else { b.y };
-                ends(if y < 0.0 { Outcome::OutLeft } else { Outcome::OutRight }, None)
-            }
-            KickInL | KickInR => ends(Outcome::Deflected, Some(TouchKind::KickIn)),
-            FreeKickL | FreeKickR if mode.side() == Some(side.opponent()) && !p.own_goal_direction => {
-                // A catch whose flag the log did not keep: the goalie holds the ball.
-                let held = f.goalie(side.opponent()).is_some_and(|g| g.pos.dist(f.ball.pos) < 1.5);
-                if held {
-                    ends(Outcome::Caught, None)
-                } else {
-                    ends(Outcome::Interrupted, Some(TouchKind::PlayStopped))
-                }
-            }
-            _ => ends(Outcome::Interrupted, Some(TouchKind::PlayStopped)),
-        }
+        Some(Pending { rec, flight: Flight { shooter: k, goal_side, own_goal_direction, cycles: 0 } })
     }
 
     fn close(&mut self, p: Pending, outcome: Outcome, touch: Option<Touch>, end_mode: Option<PlayMode>, cycle: u32) {
-        if p.own_goal_direction && outcome != Outcome::OwnGoal {
+        if p.flight.own_goal_direction && outcome != Outcome::OwnGoal {
             // Kicks at one's own goal matter only when they end in it.
             return;
         }
@@ -486,106 +408,6 @@ impl ShotDetector {
             }
         }
     }
-}
-
-enum Resolution {
-    Open,
-    /// The kicker kicked again: a dribble, no record.
-    Superseded,
-    Ends(Outcome, Option<Touch>, Option<PlayMode>),
-}
-
-/// Goals of a side, shoot-out goals included.
-fn goals(f: &Frame, side: Side) -> u32 {
-    f.score[side.index()] + f.penalty_score.map_or(0, |p| p[side.index()])
-}
-
-/// `side` scored in the step that produced `f`.
-fn scored_in_kick_step(prev: &Frame, f: &Frame, side: Side) -> bool {
-    goals(f, side) > goals(prev, side)
-}
-
-/// The goalie of `side` caught the ball in the step that produced `f`.
-fn caught_in_kick_step(f: &Frame, side: Side) -> bool {
-    f.goalie(side).is_some_and(|g| g.caught())
-}
-
-/// The outcome a new candidate already has in its kick frame `f`: a goal
-/// (or own goal) scored in the kick's step, or the opposing goalie's catch
-/// in it. Later frames cannot show these any more (the score does not rise
-/// again, the catch flag is gone), so they are judged here.
-fn same_step_outcome(p: &Pending, prev: &Frame, f: &Frame) -> Option<Outcome> {
-    let side = p.rec.shooter.side;
-    if p.own_goal_direction {
-        return scored_in_kick_step(prev, f, side.opponent()).then_some(Outcome::OwnGoal);
-    }
-    if scored_in_kick_step(prev, f, side) {
-        Some(Outcome::Goal)
-    } else if caught_in_kick_step(f, side.opponent()) {
-        Some(Outcome::Caught)
-    } else {
-        None
-    }
-}
-
-/// Collision bits: the ball hit a player or a player ran into it.
-const COLLISION: u32 = state::BALL_TO_PLAYER | state::PLAYER_TO_BALL | state::BALL_COLLIDE;
-
-/// The players who moved the ball in one step: successful kicks (KICK
-/// without KICK_FAULT; when the log keeps the command counters the kick
-/// counter must have gone up too, since it counts successful kicks only) and
-/// successful tackles (the TACKLE bit's rising edge: the bit is held while the
-/// tackler is frozen; HELIOS shoots with tackles too). Fixed size: no allocation.
-struct Kicks {
-    ids: [PlayerId; 22],
-    tackle: [bool; 22],
-    n: usize,
-}
-
-impl Kicks {
-    fn of(prev: &Frame, f: &Frame) -> Kicks {
-        let mut k = Kicks { ids: [PlayerId { side: Side::Left, unum: 1 }; 22], tackle: [false; 22], n: 0 };
-        for (p, b) in f.players.iter().zip(prev.players.iter()) {
-            if !p.is_enabled() {
-                continue;
-            }
-            let kicked = p.kicked() && (p.counters.kick == 0 || p.counters.kick != b.counters.kick);
-            let tackled = tackled(b, p);
-            if kicked || tackled {
-                k.ids[k.n] = p.id();
-                k.tackle[k.n] = !kicked;
-                k.n += 1;
-            }
-        }
-        k
-    }
-
-    fn ids(&self) -> &[PlayerId] {
-        &self.ids[..self.n]
-    }
-
-    fn contains(&self, id: PlayerId) -> bool {
-        self.ids().contains(&id)
-    }
-
-    /// Some(true) for a tackle, Some(false) for a kick, None if `id` did neither.
-    fn by(&self, id: PlayerId) -> Option<bool> {
-        self.ids().iter().position(|&x| x == id).map(|i| self.tackle[i])
-    }
-}
-
-/// A successful tackle started in this step.
-fn tackled(before: &PlayerState, now: &PlayerState) -> bool {
-    now.has(state::TACKLE) && !now.has(state::TACKLE_FAULT) && !before.has(state::TACKLE)
-}
-
-/// A collision flag of a player other than the kicker and the goalies, in
-/// the kick's own step.
-fn collision(f: &Frame, kicker: PlayerId) -> Option<PlayerId> {
-    f.players
-        .iter()
-        .find(|q| q.id() != kicker && q.is_enabled() && !q.is_goalie() && q.has(COLLISION))
-        .map(|q| q.id())
 }
 
 #[cfg(test)]

@@ -5,7 +5,9 @@
 //!   the last kick by an attacking player before the ball enters the goal, is
 //!   caught by the opposing goalie, or crosses the goal line outside the posts.
 //!   Goal-directed kicks touched first by another player go to a separate list
-//!   of blocked kicks.
+//!   of blocked kicks. It also follows the kicks it is asked to (a team's
+//!   shot intents) and judges their [`Fate`] by the same rules: the one
+//!   judge of a shot's outcome.
 //! * [`shot_features`]: the shot variables, one small function each in the
 //!   ordered table [`FEATURES`] ([`FEATURE_NAMES`]); the same function a player
 //!   calls in a match when it weighs a target.
@@ -32,6 +34,6 @@ pub use features::{
     shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
     PAPER_FEATURE_NAMES,
 };
-pub use record::{Outcome, ShotRecord, Touch, TouchKind};
+pub use record::{Fate, KickFate, Outcome, ShotRecord, Touch, TouchKind};
 pub use scene::goalie_catch_reach;
 pub use table::{Provenance, ShotTable};

@@ -2,7 +2,7 @@
 //! variables, how it ended, and who touched it first if anyone did.
 
 use crate::features::Features;
-use goalmine_core::PlayerId;
+use goalmine_core::{PlayMode, PlayerId};
 
 /// How a goal-directed kick ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -140,4 +140,68 @@ impl ShotRecord {
     pub fn is_shot(&self) -> bool {
         self.outcome.is_shot()
     }
+}
+
+/// What became of a kick the detector was asked to follow
+/// ([`crate::ShotDetector::follow`]), judged by the same rules as its
+/// candidates, whatever the kick's direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fate {
+    /// Not judged yet: the ball is still on its way.
+    InFlight,
+    /// The frame after the command shows no successful kick (or tackle) by the shooter.
+    NoKick,
+    /// The shooter moved the ball again before anything else happened (a dribble).
+    Retouched,
+    /// It ended as a candidate does: a shot's outcome (goal, caught, out,
+    /// penalty miss), or blocked, deflected or interrupted (`touch` says
+    /// how; [`TouchKind::EndOfStream`] when the stream ended first).
+    Ended { outcome: Outcome, touch: Option<Touch>, end_mode: Option<PlayMode> },
+}
+
+impl Fate {
+    /// `in_flight`, `no_kick`, `retouched`, or the outcome's [`Outcome::name`].
+    pub fn name(&self) -> &'static str {
+        match self {
+            Fate::InFlight => "in_flight",
+            Fate::NoKick => "no_kick",
+            Fate::Retouched => "retouched",
+            Fate::Ended { outcome, .. } => outcome.name(),
+        }
+    }
+
+    /// The kick reached one of the paper's shot outcomes with no other touch.
+    pub fn is_shot(&self) -> bool {
+        matches!(self, Fate::Ended { outcome, .. } if outcome.is_shot())
+    }
+}
+
+/// A followed kick: where it headed, and its [`Fate`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KickFate {
+    pub shooter: PlayerId,
+    /// Game time of the frame before the one showing the kick (the kick
+    /// command's cycle, a detected shot's `cycle`).
+    pub cycle: u32,
+    /// Index of the frame showing the kick in the detector's stream (0 = the first pushed).
+    pub kick_frame: u64,
+    /// Where the kicked ball's straight path crosses the goal line it is
+    /// judged against (the attacked one; in a shoot-out, the one in use),
+    /// y normalised so that the shooter attacks +x; NaN when the ball moves
+    /// away from that line or its velocity is not shown (no kick, a catch or
+    /// a goal in the kick's own step).
+    pub path_y: f64,
+    /// The noise-free ball's speed when that path reaches the goal line
+    /// (m/cycle, negative when it stops short; NaN with `path_y`): what
+    /// [`crate::DetectorOptions::min_goal_line_speed`] is compared with.
+    pub goal_line_speed: f64,
+    /// The kick passes the detector's test for a candidate at that goal
+    /// (posts + margin, kick and goal-line speeds): it would be in the
+    /// detector's shots or blocked kicks.
+    pub goal_directed: bool,
+    pub fate: Fate,
+    /// Index and game time of the frame that settled the fate (the kick's
+    /// own frame for `NoKick` and for outcomes in the kick's step).
+    pub fate_frame: u64,
+    pub fate_cycle: u32,
 }

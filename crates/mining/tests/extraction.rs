@@ -2,10 +2,11 @@
 //! of shared/data/real-logs, against what is read here independently: the
 //! show lines and goals of the README's table, the teams and match id of
 //! the file names, and the rcl's kick commands aligned by goalmine-log's
-//! `align_kicks` on the whole files.
+//! `align_kicks` on the whole files; and the kicks the detector follows
+//! against the shots it detects.
 
 use goalmine_log::{align_kicks, read_rcg, read_rcl};
-use goalmine_mining::{extract_log, extract_logs, match_id, ExtractOptions, LogShots, ShotTable};
+use goalmine_mining::{extract_log, extract_logs, match_id, DetectorOptions, ExtractOptions, Fate, LogShots, ShotDetector, ShotTable};
 use std::path::PathBuf;
 
 /// The repository's `../shared/data/real-logs` (or `$GOALMINE_REAL_LOGS`, for a
@@ -118,4 +119,34 @@ fn many_logs_on_threads_give_the_files_in_order_and_failures_apart() {
         // Debug text: NaN variables (no such defender) compare equal there.
         assert_eq!(format!("{:?}", got[i].as_ref().unwrap()), format!("{one:?}"), "{}", paths[i]);
     }
+}
+
+#[test]
+fn every_kick_followed_has_the_fate_of_its_detected_shot() {
+    let Some(path) = logs().into_iter().next() else {
+        eprintln!("SKIPPED: shared/data/real-logs/rcssserver-19 not found");
+        return;
+    };
+    let rcg = read_rcg(&path).unwrap();
+    let profile = rcg.header.profile();
+    let mut det = ShotDetector::new(&profile, DetectorOptions::default()).with_player_types(rcg.header.player_types.clone());
+    for f in &rcg.frames {
+        // Every kick and tackle this frame shows, asked for before the frame (as an intent is).
+        for p in f.players.iter().filter(|p| p.is_enabled() && (p.kicked() || p.has(goalmine_core::state::TACKLE))) {
+            det.follow(p.id());
+        }
+        det.push(f);
+    }
+    let found = det.finish();
+    assert!(found.fates.len() > 1000, "a full match has over a thousand kicks: {}", found.fates.len());
+    for s in found.shots.iter().chain(&found.blocked) {
+        let k = found.fates.iter().find(|k| k.shooter == s.shooter && k.cycle == s.cycle).unwrap_or_else(|| panic!("the kick of {s:?} is followed"));
+        assert!(k.goal_directed, "{s:?}");
+        match k.fate {
+            Fate::Ended { outcome, .. } => assert_eq!(outcome, s.outcome, "{s:?} / {k:?}"),
+            other => panic!("{s:?} / {other:?}"),
+        }
+    }
+    let shots = found.fates.iter().filter(|k| k.goal_directed && k.fate.is_shot()).count();
+    assert_eq!(shots, found.shots.len(), "the goal-directed kicks that end as shots are the detector's shots");
 }

@@ -6,14 +6,14 @@
 
 use super::*;
 use crate::features::FEATURE_NAMES;
-use goalmine_core::Vec2;
+use goalmine_core::{state, Vec2};
 
-const L9: PlayerId = PlayerId { side: Side::Left, unum: 9 };
-const R1: PlayerId = PlayerId { side: Side::Right, unum: 1 };
-const R5: PlayerId = PlayerId { side: Side::Right, unum: 5 };
+pub(super) const L9: PlayerId = PlayerId { side: Side::Left, unum: 9 };
+pub(super) const R1: PlayerId = PlayerId { side: Side::Right, unum: 1 };
+pub(super) const R5: PlayerId = PlayerId { side: Side::Right, unum: 5 };
 const R3: PlayerId = PlayerId { side: Side::Right, unum: 3 };
 
-fn base(time: u32) -> Frame {
+pub(super) fn base(time: u32) -> Frame {
     let mut f = Frame::empty();
     f.time = time;
     f.play_mode = PlayMode::PlayOn;
@@ -30,7 +30,7 @@ fn base(time: u32) -> Frame {
 /// Frames of a kick by `kicker` from `from` with post-kick velocity `v`:
 /// the show before the kick (time 100), the kick show, then free flight,
 /// `flight` shows long; `end` edits the last show (the outcome).
-fn kick_stream(kicker: PlayerId, from: Vec2, v: Vec2, flight: usize, end: impl Fn(&mut Frame)) -> Vec<Frame> {
+pub(super) fn kick_stream(kicker: PlayerId, from: Vec2, v: Vec2, flight: usize, end: impl Fn(&mut Frame)) -> Vec<Frame> {
     let mut out = vec![];
     let mut f = base(100);
     f.ball.pos = from;
