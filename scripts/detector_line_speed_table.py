@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from goalmine import data, play
+from goalmine import _core, data, play
 
 THRESHOLDS = (0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0)
 KICK_SPEEDS = (2.0, 2.2, 2.4)
@@ -42,7 +42,7 @@ def _chunk(rounds: int, seed: int, workers: int) -> tuple[pd.DataFrame, pd.DataF
     shots = shots.drop_duplicates(key)
     ikeys = set(map(tuple, intents[key].itertuples(index=False)))
     shots["intent"] = [tuple(r) in ikeys for r in shots[key].itertuples(index=False)]
-    outcome = intents.loc[intents["fate"].isin(play.OUTCOME_FATES), key]
+    outcome = intents.loc[intents["shot"].astype(bool), key]
     okeys = set(map(tuple, outcome.itertuples(index=False)))
     shots["outcome_intent"] = [tuple(r) in okeys for r in shots[key].itertuples(index=False)]
     return shots, intents, len(okeys), len(live.shots.drop_duplicates(["source", "side", "shooter_unum", "cycle"]))
@@ -64,7 +64,8 @@ def main() -> None:
         n_intents += len(intents)
     det = pd.concat(parts, ignore_index=True)
     det["kind"] = det["outcome"].map(lambda o: "out" if str(o).startswith("out") else str(o))
-    line_speed = det["kick_speed"] - (1.0 - play.BALL_DECAY) * det["dist_ball_target"]
+    ball_decay = float(_core.server_params("v19")["ball_decay"])  # the tournaments' profile
+    line_speed = det["kick_speed"] - (1.0 - ball_decay) * det["dist_ball_target"]
     print(f"{args.rounds} rounds mid vs strong, {2 * args.rounds} matches: {n_intents} intents, {n_outcome} reached "
           f"an outcome untouched; {len(det)} shots by the paper's rule, {n_live} by the live detector with its default "
           f"min_goal_line_speed = {data.DEFAULT_MIN_GOAL_LINE_SPEED}")

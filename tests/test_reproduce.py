@@ -73,39 +73,26 @@ def test_live_shots_equal_the_shots_extracted_from_the_logs(tmp_path: Path) -> N
 
 
 def _hand_built() -> tuple[list[dict[str, Any]], pd.DataFrame]:
-    K, BTP = play.KICK, play.BALL_TO_PLAYER
-    # seq == time here; intents: A goal, B touched, C caught but wide, D out after a parry, E no kick.
+    # seq == time + 1 here; intents: A goal, B blocked, C caught but wide, D out after a parry, E no kick.
     intents = {
         "seq": [101, 201, 301, 401, 501], "time": [100, 200, 300, 400, 500],
         "side": ["l", "r", "l", "r", "l"], "unum": [10, 9, 11, 10, 8],
         "target_x": [52.5, -52.5, 52.5, -52.5, 52.5], "target_y": [2.0, 1.0, 5.0, -3.0, 0.0],
         "speed": [2.5] * 5,
-        # Ball in the kick frame. A: from (40, 0) with (1, 0.1): path_y = 1.25. C: from (40, 0), (1, 1): path_y 12.5.
-        # D (right side, attacks -x): global (-40, -3.5) moving (-1, 0): normalised (40, 3.5): path_y 3.5.
-        "ball_x": [40.0, -30.0, 40.0, -40.0, 30.0], "ball_y": [0.0, 0.0, 0.0, -3.5, 0.0],
-        "ball_vx": [1.0, -1.0, 1.0, -1.0, 1.0], "ball_vy": [0.1, 0.0, 1.0, 0.0, 0.0],
     }
-    touches = pd.DataFrame([
-        (101, "l", 10, K),          # A's kick
-        (201, "r", 9, K),           # B's kick ...
-        (206, "l", 4, K),           # ... kicked away by a defender
-        (301, "l", 11, K),          # C's kick ...
-        (311, "r", 1, play.CATCH),  # ... caught by the right goalie
-        (401, "r", 10, K),          # D's kick ...
-        (410, "l", 1, BTP),         # ... parried by the left goalie ...
-        (501, "l", 8, K | play.KICK_FAULT),  # E: the kick failed (the engine sets both bits)
-        (503, "r", 5, K | play.KICK_FAULT),  # a failed kick touches nothing
-    ], columns=["seq", "side", "unum", "flags"])
-    touches["time"] = touches["seq"]
-    modes = pd.DataFrame([
-        (90, "free_kick_l"), (102, "play_on"),   # A is a free kick: play_on after it is no outcome
-        (120, "goal_l"), (130, "kick_off_r"), (131, "play_on"),
-        (312, "free_kick_r"), (320, "play_on"),
-        (420, "corner_kick_r"),                  # ... and D went out for a corner
-    ], columns=["seq", "mode"])
-    modes["time"] = modes["seq"]
+    # What the detector judged of each (goalmine_mining::KickFate): A from (40, 0) with (1, 0.1), path_y
+    # 1.25 at 0.25 x |v| on the line; C's path 12.5 is wide of the posts + 2 m; D (right side) at 3.5.
+    nan = float("nan")
+    fates = {
+        "fate": ["goal", "blocked", "caught", "out_right", "no_kick"], "shot": [True, False, True, True, False],
+        "touch": ["", "kick", "", "", ""], "kick_seq": [101, 201, 301, 401, 501],
+        "fate_seq": [120, 206, 311, 420, 501], "path_y": [1.25, 0.0, 12.5, 3.5, nan],
+        "within_margin": [True, True, False, True, False],
+        "line_speed": [float(np.hypot(1, 0.1)) * 0.25, -0.35, float(np.sqrt(2)) * 0.25, 0.25, nan],
+        "goal_directed": [False, False, False, False, False],
+    }
     live = [{"index": 0, "source": "match:0", "match_id": "0000-x-vs-y", "frames": 600, "intents": intents,
-             "touches": {c: touches[c].tolist() for c in touches}, "modes": {c: modes[c].tolist() for c in modes}}]
+             "fates": fates}]
     shots = pd.DataFrame({
         "source": ["match:0"] * 3, "side": ["l", "r", "l"], "shooter_unum": [10, 10, 7], "cycle": [100, 400, 550],
         "target_y": [1.25, 3.5, 0.0], "outcome": ["goal", "out_right", "caught"], "own_goal": [False] * 3,
@@ -114,15 +101,14 @@ def _hand_built() -> tuple[list[dict[str, Any]], pd.DataFrame]:
     return live, shots
 
 
-def test_intent_fates_from_flags_and_play_modes() -> None:
+def test_intent_fates_are_the_detector_s_with_the_intents_normalised() -> None:
     live, _ = _hand_built()
     fates = play.intent_fates(live[0])
-    assert fates["fate"].tolist() == ["goal", "touched", "caught", "out", "no_kick"]
+    assert fates["fate"].tolist() == live[0]["fates"]["fate"]
+    assert fates["shot"].tolist() == [True, False, True, True, False]
     np.testing.assert_allclose(fates["target_y"], [2.0, -1.0, 5.0, 3.0, 0.0])  # normalised: right side flipped
     np.testing.assert_allclose(fates["path_y"].iloc[:4], [1.25, 0.0, 12.5, 3.5])
-    # |v| - 0.06 x path length: A 12.5 m at |v| = hypot(1, 0.1), B 22.5 m, C 12.5 m at sqrt(2), D 12.5 m.
-    np.testing.assert_allclose(fates["line_speed"].iloc[:4], [np.hypot(1, 0.1) * 0.25, 1 - 1.35, np.sqrt(2) * 0.25,
-                                                              0.25])
+    assert fates["time"].tolist() == [100, 200, 300, 400, 500] and fates["kick_seq"].tolist()[0] == 101
 
 
 def test_detection_quality_explains_a_miss_by_the_goal_line_speed() -> None:
@@ -148,21 +134,25 @@ def test_detection_quality_on_a_hand_built_match() -> None:
     assert q.path_error_max == pytest.approx(0.0)
     assert list(q.missed) == ["path wide of the posts + 2 m at the kick (not goal-directed by the paper's rule)"]
     assert q.unmatched == {"open-play kick not made to shoot (caught)": 1}
-    assert q.fates == {"goal": 1, "touched": 1, "caught": 1, "out": 1, "no_kick": 1}
+    assert q.fates == {"goal": 1, "blocked": 1, "caught": 1, "out_right": 1, "no_kick": 1}
     assert q.precision_by_outcome == {"caught": 0.0, "goal": 1.0, "out": 1.0}
     assert "precision 0.667" in q.line()
     json.dumps(q.to_dict())
 
 
 def test_detection_quality_in_engine_matches() -> None:
-    """On real engine matches: the detector's target_y is the kicked ball's path, and every outcome
-    intent heading within the posts + 2 m is found."""
+    """On real engine matches: the detector's target_y is the kicked ball's path, every outcome
+    intent heading within the posts + 2 m is found, and a detected shot's outcome is its intent's fate
+    (one judge)."""
     live = play.play_tournament_shots(["mid", "strong"], rounds=1, seed=2, workers=2)
     q = play.detection_quality(live.live, live.shots, live.blocked)
     assert q.intents > 10 and q.detected > 5
     assert q.path_error_max < 1e-9
     assert q.recall_goal_directed >= 0.95
-    assert q.outcome_agreement >= 0.95
+    assert q.outcome_agreement == 1.0
+    # An intent the detector found as a shot passed its candidate test.
+    found = q.pairs.loc[q.pairs["detected"]]
+    assert found["goal_directed"].all()
 
 
 # -- reproduce -----------------------------------------------------------------------------------

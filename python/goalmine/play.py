@@ -290,17 +290,6 @@ def standings(matches: Sequence[TournamentMatch], teams: Sequence[str]) -> pd.Da
 
 # -- live shot mining and the detector's quality against the teams' intents -----------------------
 
-#: Player state bits of the live touch log (goalmine_core::state).
-KICK, KICK_FAULT, CATCH, CATCH_FAULT = 0x2, 0x4, 0x10, 0x20
-BALL_TO_PLAYER, PLAYER_TO_BALL, TACKLE, TACKLE_FAULT = 0x40, 0x80, 0x1000, 0x2000
-#: What an intent's ball did next, independent of the shot detector (see :func:`intent_fates`).
-OUTCOME_FATES = ("goal", "caught", "out")
-#: The goal line and half the goal mouth (m; both profiles), and the detector's default margin.
-GOAL_LINE_X, GOAL_HALF_WIDTH, DETECTOR_MARGIN = 52.5, 7.01, 2.0
-#: The ball's speed decay per cycle (both profiles).
-BALL_DECAY = 0.94
-
-
 @dataclass(frozen=True)
 class LiveTournament:
     """A tournament whose shots were mined live (:func:`play_tournament_shots`)."""
@@ -311,8 +300,9 @@ class LiveTournament:
     blocked: pd.DataFrame
     """Goal-directed kicks that were blocked, deflected or interrupted (same columns plus the touch)."""
     live: list[dict[str, Any]]
-    """Per match: ``index``, ``source``, ``match_id``, ``frames``, ``intents`` / ``touches`` / ``modes``
-    (dicts of columns; ``seq`` is the index of the frame in the match's frame stream)."""
+    """Per match: ``index``, ``source``, ``match_id``, ``frames``, ``intents`` / ``fates`` /
+    ``intent_features`` (dicts of columns, one row per intent; ``seq`` is the index of the frame in the
+    match's frame stream)."""
 
 
 def play_tournament_shots(
@@ -343,122 +333,38 @@ def play_tournament_shots(
                           blocked=shots_frame(out["blocked"], blocked=True), live=[dict(x) for x in out["live"]])
 
 
-@dataclass(frozen=True)
-class _Events:
-    """One match's touch log and play mode changes as plain lists, sorted by frame index."""
-
-    t_seq: list[int]
-    t_side: list[str]
-    t_unum: list[int]
-    t_flags: list[int]
-    m_seq: list[int]
-    m_mode: list[str]
-
-    @classmethod
-    def of(cls, live: Mapping[str, Any]) -> _Events:
-        t, m = live["touches"], live["modes"]
-        order = sorted(range(len(t["seq"])), key=lambda j: int(t["seq"][j]))
-        morder = sorted(range(len(m["seq"])), key=lambda j: int(m["seq"][j]))
-        return cls([int(t["seq"][j]) for j in order], [str(t["side"][j]) for j in order],
-                   [int(t["unum"][j]) for j in order], [int(t["flags"][j]) for j in order],
-                   [int(m["seq"][j]) for j in morder], [str(m["mode"][j]) for j in morder])
-
-
-def _kicked(flags: int) -> bool:
-    """A kick or tackle that reached the ball (the engine sets KICK and KICK_FAULT for a failed kick)."""
-    return bool((flags & KICK and not flags & KICK_FAULT) or (flags & TACKLE and not flags & TACKLE_FAULT))
-
-
-def _caught(flags: int) -> bool:
-    return bool(flags & CATCH and not flags & CATCH_FAULT)
-
-
-def _fate(k: int, side: str, unum: int, ev: _Events) -> tuple[str, int]:
-    """(fate, frame index) of the kick shown in frame ``k`` by (side, unum); see :func:`intent_fates`."""
-    import bisect
-
-    opp = "r" if side == "l" else "l"
-    lo = bisect.bisect_left(ev.t_seq, k)
-    kicked = False
-    j = lo
-    while j < len(ev.t_seq) and ev.t_seq[j] == k:
-        if ev.t_side[j] == side and ev.t_unum[j] == unum and _kicked(ev.t_flags[j]):
-            kicked = True
-        j += 1
-    if not kicked:
-        return "no_kick", k
-    first_touch: tuple[int, str] | None = None
-    for j in range(lo, len(ev.t_seq)):
-        seq, flags = ev.t_seq[j], ev.t_flags[j]
-        own = ev.t_side[j] == side and ev.t_unum[j] == unum
-        if own:
-            if seq > k and _kicked(flags):
-                first_touch = (seq, "retouched")
-                break
-            continue
-        if ev.t_side[j] == opp and ev.t_unum[j] == 1:
-            if _caught(flags):
-                first_touch = (seq, "caught")
-                break
-            continue  # the goalie's parry, punch or fumble: a save, the shot goes on
-        if _kicked(flags) or _caught(flags) or flags & (BALL_TO_PLAYER | PLAYER_TO_BALL):
-            first_touch = (seq, "touched")
-            break
-    first_mode: tuple[int, str] | None = None
-    outcomes = {f"goal_{side}": "goal", f"goal_kick_{opp}": "out", f"corner_kick_{side}": "out"}
-    for j in range(bisect.bisect_left(ev.m_seq, k), len(ev.m_seq)):
-        mode = ev.m_mode[j]
-        if mode == "play_on":  # a set play's kick puts the ball in play: no outcome
-            continue
-        if ev.m_seq[j] == k and mode not in outcomes:
-            continue  # the mode the kick was taken in; but a ball in the goal in the kick's own frame is a goal
-        fate = outcomes.get(mode, f"stopped:{mode}")
-        first_mode = (ev.m_seq[j], fate)
-        break
-    if first_touch is not None and (first_mode is None or first_touch[0] <= first_mode[0]):
-        return first_touch[1], first_touch[0]
-    if first_mode is not None:
-        return first_mode[1], first_mode[0]
-    return "open", k
-
-
 def intent_fates(live: Mapping[str, Any]) -> pd.DataFrame:
-    """What happened to the ball of each shot intent of one match, from the engine's own flags
-    and play modes only (not the shot detector): one row per intent with ``time``, ``side``,
+    """What happened to the ball of each shot intent of one match, as the shot detector judges it: the
+    live miner has the detector follow every intent's kick, whatever its direction, and judge it by the
+    rules of its shots (``goalmine_mining::KickFate``). One row per intent with ``time``, ``side``,
     ``unum``, ``target_y`` (normalised: the shooter attacks +x), ``fate`` and ``fate_seq``.
 
-    Fates: ``goal`` (the shooter's side scores next), ``out`` (a goal kick for the defenders or
-    a corner for the attackers next), ``caught`` (the opposing goalie catches it) -- the three
-    outcomes of the paper's shot rule, reached without another player's touch (the opposing
-    goalie's parries and punches are part of a save); ``touched`` (another player kicked,
-    tackled or collided with the ball first), ``retouched`` (the shooter kicked it again),
-    ``stopped:<mode>`` (play stopped otherwise: kick-in, offside, half time...),
-    ``no_kick`` (the frame after the command shows no kick, or a failed one: KICK_FAULT) and ``open``
-    (the match ended). Kicks, tackles and catches count when they did not fail (no ``*_FAULT`` bit).
-    ``kick_seq`` and ``fate_seq`` are the indices of the frames that show the kick and the fate.
-    ``path_y`` is where the kicked ball's straight path crosses the goal line (normalised; from the
-    frame that shows the kick; NaN when it moves away), what the detector's margin test reads;
-    ``line_speed`` the speed the noise-free ball has when that path reaches the goal line (m/cycle,
-    ``|v| - (1 - ball_decay) x distance`` from the same frame, negative when it stops short; NaN with
-    ``path_y``), what the detector's ``min_goal_line_speed`` test reads.
+    Fates: the detector's outcomes -- ``goal``, ``caught``, ``out_left`` / ``out_right``,
+    ``penalty_miss`` (``shot`` is true for these: the paper's shot rule, reached without another
+    player's touch; the opposing goalie's parries and fumbles are part of a save), ``blocked`` (another
+    player touched the ball first; ``touch`` says how), ``deflected`` (a kick-in), ``interrupted``
+    (the ball stopped, play stopped, or the match ended: ``touch`` ``end_of_stream``) -- and
+    ``retouched`` (the shooter moved it again) and ``no_kick`` (the frame after the command shows no
+    successful kick). ``kick_seq`` and ``fate_seq`` are the indices of the frames that show the kick and
+    the fate. ``path_y`` is where the kicked ball's straight path crosses the goal line (normalised; NaN
+    when it moves away), ``within_margin`` whether that is within the posts + the detector's margin,
+    ``line_speed`` the noise-free ball's speed there (m/cycle, negative when it stops short), what the
+    detector's ``min_goal_line_speed`` test reads, and ``goal_directed`` whether the kick passed all of
+    the detector's tests for a candidate.
     """
     it = pd.DataFrame(live["intents"])
-    ev = _Events.of(live)
-    rows = []
-    for i in it.itertuples(index=False):
-        fate, at = _fate(int(i.seq), str(i.side), int(i.unum), ev)
-        sign = 1.0 if i.side == "l" else -1.0
-        bx, by = sign * float(getattr(i, "ball_x", np.nan)), sign * float(getattr(i, "ball_y", np.nan))
-        vx, vy = sign * float(getattr(i, "ball_vx", np.nan)), sign * float(getattr(i, "ball_vy", np.nan))
-        heading = vx > 1e-9 and bx < GOAL_LINE_X
-        path_y = by + (GOAL_LINE_X - bx) * vy / vx if heading else float("nan")
-        speed_now = float(np.hypot(vx, vy))
-        line_speed = speed_now - (1.0 - BALL_DECAY) * (GOAL_LINE_X - bx) / vx * speed_now if heading else float("nan")
-        rows.append({"time": int(i.time), "side": str(i.side), "unum": int(i.unum),
-                     "target_y": float(i.target_y) * sign, "path_y": path_y, "line_speed": line_speed,
-                     "speed": float(i.speed), "fate": fate, "kick_seq": int(i.seq), "fate_seq": at})
-    return pd.DataFrame(rows, columns=["time", "side", "unum", "target_y", "path_y", "line_speed", "speed", "fate",
-                                       "kick_seq", "fate_seq"])
+    fates = pd.DataFrame(live["fates"])
+    sign = np.where(it["side"] == "l", 1.0, -1.0) if len(it) else np.zeros(0)
+    columns = ["time", "side", "unum", "target_y", "path_y", "within_margin", "line_speed", "goal_directed",
+               "speed", "fate", "shot", "touch", "kick_seq", "fate_seq"]
+    if not len(it):
+        return pd.DataFrame(columns=columns)
+    out = pd.DataFrame({"time": it["time"].astype(int), "side": it["side"].astype(str), "unum": it["unum"].astype(int),
+                        "target_y": it["target_y"].astype(float) * sign, "speed": it["speed"].astype(float)})
+    for c in ("path_y", "within_margin", "line_speed", "goal_directed", "fate", "shot", "touch", "kick_seq",
+              "fate_seq"):
+        out[c] = fates[c].to_numpy()
+    return out[columns]
 
 
 @dataclass(frozen=True)
@@ -467,7 +373,7 @@ class DetectionQuality:
 
     intents: int
     outcome_intents: int
-    """Intents whose ball reached a goal, a catch or the goal line without another touch."""
+    """Intents whose ball reached a goal, a catch or the goal line without another touch (the detector's judgement)."""
     detected: int
     matched: int
     """Detected shots that are an intent: same match, shooter and kick cycle."""
@@ -480,7 +386,8 @@ class DetectionQuality:
     raw_recall: float
     """Over every intent."""
     outcome_agreement: float
-    """Matched shots whose detected outcome (goal / caught / out) is the fate's."""
+    """Matched shots whose detected outcome is the intent's fate (the detector judges both: 1 unless a
+    matched kick is judged differently as a candidate and as an intent)."""
     target_error_mean: float
     """|detected target_y - intended target y| (m) over the matched shots."""
     target_error_p95: float
@@ -523,7 +430,8 @@ def detection_quality(live: Sequence[Mapping[str, Any]], shots: pd.DataFrame,
     records (:attr:`LiveTournament.live`), matched on (source, side, shooter, kick cycle): the
     detector's ``cycle`` is the kick command's cycle, as the intent's ``time`` is.
 
-    Recall counts the intents whose ball reached an outcome untouched (:func:`intent_fates`);
+    Recall counts the intents whose ball reached an outcome untouched (:func:`intent_fates`, the detector's
+    own judgement of each intent);
     a blocked intent is no shot in the paper's sense. ``blocked`` (the detector's other list)
     only explains the misses, as does ``min_goal_line_speed``, the detector's option (None: its
     default, :data:`goalmine.data.DEFAULT_MIN_GOAL_LINE_SPEED`).
@@ -537,8 +445,8 @@ def detection_quality(live: Sequence[Mapping[str, Any]], shots: pd.DataFrame,
         f = intent_fates(m)
         f.insert(0, "source", str(m["source"]))
         frames.append(f)
-    cols = ["source", "time", "side", "unum", "target_y", "path_y", "line_speed", "speed", "fate", "kick_seq",
-            "fate_seq"]
+    cols = ["source", "time", "side", "unum", "target_y", "path_y", "within_margin", "line_speed", "goal_directed",
+            "speed", "fate", "shot", "touch", "kick_seq", "fate_seq"]
     intents = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
     key = ["source", "side", "unum", "cycle"]
     det = shots.assign(unum=shots["shooter_unum"].astype(int))[["source", "side", "unum", "cycle", "target_y",
@@ -557,19 +465,16 @@ def detection_quality(live: Sequence[Mapping[str, Any]], shots: pd.DataFrame,
     else:
         pairs["blocked_as"] = None
         pairs["blocked_touch"] = None
-    is_outcome = pairs["fate"].isin(OUTCOME_FATES)
+    is_outcome = pairs["shot"].astype(bool)
     matched = int(pairs["detected"].sum())
     recall_hits = int((pairs["detected"] & is_outcome).sum())
 
-    def det_fate(o: Any) -> str:
-        return "out" if str(o).startswith("out") else str(o)
-
     agree = pairs.loc[pairs["detected"] & is_outcome]
-    agreement = _ratio(int((agree["det_outcome"].map(det_fate) == agree["fate"]).sum()), len(agree))
+    agreement = _ratio(int((agree["det_outcome"] == agree["fate"]).sum()), len(agree))
     found = pairs.loc[pairs["detected"]]
     err = (found["det_target_y"] - found["target_y"]).abs().dropna()
     path_err = (found["det_target_y"] - found["path_y"]).abs().dropna()
-    directed = is_outcome & (pairs["path_y"].abs() <= GOAL_HALF_WIDTH + DETECTOR_MARGIN)
+    directed = is_outcome & pairs["within_margin"].astype(bool)
     missed: dict[str, int] = {}
     for r in pairs.loc[is_outcome & ~pairs["detected"]].itertuples(index=False):
         if r.fate_seq == r.kick_seq:
@@ -578,7 +483,7 @@ def detection_quality(live: Sequence[Mapping[str, Any]], shots: pd.DataFrame,
                       else "no record"))
         elif isinstance(r.blocked_as, str):
             why = f"in the blocked list: {r.blocked_as} ({r.blocked_touch})"
-        elif np.isfinite(r.path_y) and abs(r.path_y) > GOAL_HALF_WIDTH + DETECTOR_MARGIN:
+        elif np.isfinite(r.path_y) and not r.within_margin:
             why = "path wide of the posts + 2 m at the kick (not goal-directed by the paper's rule)"
         elif not np.isfinite(r.path_y):
             why = "ball moving away from the goal line after the kick"

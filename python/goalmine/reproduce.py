@@ -337,7 +337,7 @@ def _detection_section(q: play.DetectionQuality) -> str:
         ["|target_y - intended y| p95 (m)", _fmt(q.target_error_p95, ".2f"), "kick noise"],
         ["max |target_y - kicked ball's straight path| (m)", f"{q.path_error_max:.1e}", "the detector's geometry"],
     ]
-    fates = _table(["fate of the intent's ball (engine flags and play modes)", "intents"],
+    fates = _table(["fate of the intent's ball (judged by the detector)", "intents"],
                    [[k, v] for k, v in sorted(q.fates.items(), key=lambda kv: -kv[1])])
     missed = _table(["outcome intents not detected: why", "intents"], [[k, v] for k, v in q.missed.items()]) \
         if q.missed else "<p>No outcome intent was missed.</p>"
@@ -347,9 +347,11 @@ def _detection_section(q: play.DetectionQuality) -> str:
         "<p>Every kick a team makes to shoot is recorded as an intent (cycle of the kick command, shooter, target). "
         "A detected shot matches an intent of the same match and shooter whose kick cycle is the detected kick "
         "cycle (the detector reports the cycle of the kick command; the frame after it shows the kicked ball). The "
-        "ball's fate after each intended kick is read from the engine's own flags and play modes, not from the "
-        "detector: a shot in the paper's sense reaches a goal, the goalie's hands or the goal line without another "
-        "player's touch; a kick blocked by a defender is no shot.</p>"
+        "ball's fate after each intended kick is judged by the detector itself, which follows every intent's kick "
+        "whatever its direction and ends it by the rules of its shots (one judge of a shot's outcome): a shot in "
+        "the paper's sense reaches a goal, the goalie's hands or the goal line without another player's touch; a "
+        "kick blocked by a defender is no shot. Recall thus measures the detector's test of a goal-directed kick "
+        "(posts + 2 m, goal-line speed), not a second opinion on outcomes.</p>"
         "<p>Reading: the detector's target_y is the kicked ball's straight path to rounding error, so its gap to "
         "the intended y is the kick noise, not a detection error. Intents it misses went wide of the posts + 2 m "
         "margin through that noise (by the paper's rule such a kick is not goal-directed). Detected shots without "

@@ -11,8 +11,9 @@
 
 use crate::config::{LogOptions, MatchConfig, MatchSeeds};
 use crate::error::MatchError;
-use crate::runner::{play_match, MatchObserver};
-use goalmine_core::{Frame, PlayMode, Profile, Side};
+use crate::runner::{play_match, MatchObserver, MatchStart};
+use goalmine_core::{Frame, Profile, Side};
+use goalmine_mining::{DetectorOptions, Fate, Outcome, ShotDetector};
 use goalmine_team::{PolicySource, Preset, ShotIntent, Team};
 
 /// One match of the schedule.
@@ -51,8 +52,8 @@ pub struct ExperimentRow {
     /// Kicks to goal: the shot intents of each side's players.
     pub kicks_a: u32,
     pub kicks_b: u32,
-    /// A's shots caught by B's goalie: shots whose next touch by anyone
-    /// was a successful catch of the opposing goalie (`caught_b` likewise).
+    /// A's shots caught by B's goalie: shot intents whose fate, judged by
+    /// mining's detector, is a catch (`caught_b` likewise).
     pub caught_a: u32,
     pub caught_b: u32,
     /// Game time at the end (6000 for a full v19 match).
@@ -63,74 +64,42 @@ pub struct ExperimentRow {
     pub finished: bool,
 }
 
-/// Counts the shots each side's goalie-opponent caught: after a shot intent,
-/// the first frame in which a player touches the ball (kick, tackle, catch,
-/// collision) or play stops settles it; a catch by the opposing goalie
-/// counts as caught. Each side has at most one shot in flight: a new intent
-/// of the same side means its previous shot is over (the ball came back to
-/// that side's foot), not caught; the two sides' shots settle independently.
+/// Counts the shots each side's goalie-opponent caught: mining's detector
+/// follows every shot intent, and those whose fate is a catch count (the
+/// first touch after the kick was the opposing goalie's catch; its
+/// collisions and fumbles are part of the save).
 #[derive(Debug, Default)]
-struct CatchCounter {
-    /// The unsettled shot of each side (left, right).
-    open: [Option<ShotIntent>; 2],
-    caught: [u32; 2],
+struct CaughtShots {
+    detector: Option<ShotDetector>,
 }
 
-/// What a frame does to a shot in flight.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Settled {
-    Open,
-    Caught,
-    NotCaught,
-}
-
-impl CatchCounter {
-    fn settle(shot: &ShotIntent, frame: &Frame) -> Settled {
-        // The frame of `shot.time + 1` shows the shot's own kick.
-        if frame.time <= shot.time {
-            return Settled::Open;
-        }
-        let keeper = shot.shooter.side.opponent();
-        let mut settled = frame.play_mode != PlayMode::PlayOn;
-        for p in &frame.players {
-            if !p.is_enabled() {
-                continue;
-            }
-            if p.side == keeper && p.is_goalie() && p.caught() {
-                return Settled::Caught;
-            }
-            let own_kick = p.id() == shot.shooter && frame.time == shot.time + 1 && frame.stoppage == 0;
-            let touched =
-                p.kicked() || p.caught() || p.has(goalmine_core::state::TACKLE) || p.has(goalmine_core::state::BALL_COLLIDE);
-            if touched && !own_kick {
-                settled = true;
+impl CaughtShots {
+    /// Caught shots of the left and the right side.
+    fn finish(self) -> [u32; 2] {
+        let mut caught = [0; 2];
+        for k in self.detector.map(ShotDetector::finish).unwrap_or_default().fates {
+            if matches!(k.fate, Fate::Ended { outcome: Outcome::Caught, .. }) {
+                caught[k.shooter.side.index()] += 1;
             }
         }
-        if settled {
-            Settled::NotCaught
-        } else {
-            Settled::Open
-        }
+        caught
     }
 }
 
-impl MatchObserver for CatchCounter {
+impl MatchObserver for CaughtShots {
+    fn start(&mut self, start: &MatchStart<'_>) {
+        self.detector = Some(ShotDetector::new(start.profile, DetectorOptions::default()).with_player_types(start.player_types.to_vec()));
+    }
+
     fn intent(&mut self, intent: &ShotIntent) {
-        // Replacing the side's open shot settles it as not caught.
-        self.open[intent.shooter.side.index()] = Some(*intent);
+        if let Some(d) = self.detector.as_mut() {
+            d.follow(intent.shooter);
+        }
     }
 
     fn frame(&mut self, frame: &Frame) {
-        for side in 0..2 {
-            let Some(shot) = self.open[side] else { continue };
-            match CatchCounter::settle(&shot, frame) {
-                Settled::Open => {}
-                Settled::Caught => {
-                    self.caught[side] += 1;
-                    self.open[side] = None;
-                }
-                Settled::NotCaught => self.open[side] = None,
-            }
+        if let Some(d) = self.detector.as_mut() {
+            d.push(frame);
         }
     }
 }
@@ -153,8 +122,9 @@ fn play_scheduled(config: &ExperimentConfig, m: &ScheduledMatch) -> Result<Exper
     let skill = &config.preset.skill;
     let left = Team::with_policy(Side::Left, skill.clone(), left_src.build(), seeds.left);
     let right = Team::with_policy(Side::Right, skill.clone(), right_src.build(), seeds.right);
-    let mut counter = CatchCounter::default();
+    let mut counter = CaughtShots::default();
     let r = play_match(&mc, left, right, &mut counter)?;
+    let caught = counter.finish();
     let (a, b) = (m.a_side.index(), m.a_side.opponent().index());
     Ok(ExperimentRow {
         pair: m.pair,
@@ -164,8 +134,8 @@ fn play_scheduled(config: &ExperimentConfig, m: &ScheduledMatch) -> Result<Exper
         goals_b: r.score[b],
         kicks_a: r.stats[a].shots,
         kicks_b: r.stats[b].shots,
-        caught_a: counter.caught[a],
-        caught_b: counter.caught[b],
+        caught_a: caught[a],
+        caught_b: caught[b],
         cycles: r.cycles,
         penalties: r.penalty_score.map(|p| (p[a], p[b])),
         finished: r.finished,
@@ -226,80 +196,6 @@ fn splitmix64(state: u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use goalmine_core::{state, PlayerId, Vec2};
-
-    fn intent(time: u32, side: Side, unum: u8) -> ShotIntent {
-        ShotIntent { time, shooter: PlayerId::new(side, unum), target: Vec2::new(side.sign() * 52.5, 0.0), speed: 2.7 }
-    }
-
-    /// A play-on frame at `time`: both goalies (unum 1) and two field players
-    /// per side connected, `touches` having the given state bits.
-    fn frame(time: u32, touches: &[(Side, u8, u32)]) -> Frame {
-        let mut f = Frame::empty();
-        f.time = time;
-        f.play_mode = PlayMode::PlayOn;
-        for side in [Side::Left, Side::Right] {
-            for unum in [1, 9, 10] {
-                let p = &mut f.players[PlayerId::new(side, unum).index()];
-                p.state = state::STAND | if unum == 1 { state::GOALIE } else { 0 };
-            }
-        }
-        for &(side, unum, bits) in touches {
-            f.players[PlayerId::new(side, unum).index()].state |= bits;
-        }
-        f
-    }
-
-    /// Feeds (intents reported before the frame, frame) steps to a counter.
-    fn count(steps: &[(Vec<ShotIntent>, Frame)]) -> [u32; 2] {
-        let mut c = CatchCounter::default();
-        for (intents, f) in steps {
-            for i in intents {
-                c.intent(i);
-            }
-            c.frame(f);
-        }
-        c.caught
-    }
-
-    #[test]
-    fn each_shot_is_settled_by_the_first_touch_after_it() {
-        use Side::{Left as L, Right as R};
-        let caught = count(&[
-            // l9 shoots at 10 (its kick shows at 11), r1 catches at 14: caught.
-            (vec![intent(10, L, 9)], frame(11, &[(L, 9, state::KICK)])),
-            (vec![], frame(12, &[])),
-            (vec![], frame(14, &[(R, 1, state::CATCH)])),
-            // l9 shoots at 20, r9 blocks it at 22, then r1 catches at 23: not caught.
-            (vec![intent(20, L, 9)], frame(21, &[(L, 9, state::KICK)])),
-            (vec![], frame(22, &[(R, 9, state::BALL_COLLIDE)])),
-            (vec![], frame(23, &[(R, 1, state::CATCH)])),
-            // l9 shoots at 30 and, before anything touches the ball, l10 shoots
-            // at 31 (a second intent of the side: the first is over, not
-            // caught); r1 then catches the second: one catch, not two.
-            (vec![intent(30, L, 9)], frame(31, &[(L, 9, state::KICK)])),
-            (vec![intent(31, L, 10)], frame(32, &[(L, 10, state::KICK)])),
-            (vec![], frame(33, &[(R, 1, state::CATCH)])),
-            // r10 shoots at 40 while l9's shot of 39 is in flight: the l shot
-            // is settled by r10's kick (not caught), the r shot stays open,
-            // and l1's catch at 42 counts for the right side.
-            (vec![intent(39, L, 9)], frame(40, &[(L, 9, state::KICK)])),
-            (vec![intent(40, R, 10)], frame(41, &[(R, 10, state::KICK)])),
-            (vec![], frame(42, &[(L, 1, state::CATCH)])),
-            // A failed catch settles nothing as caught; play stopping does settle.
-            (vec![intent(50, R, 9)], frame(51, &[(R, 9, state::KICK)])),
-            (vec![], frame(52, &[(L, 1, state::CATCH | state::CATCH_FAULT)])),
-            (vec![], Frame { play_mode: PlayMode::GoalKickL, ..frame(53, &[]) }),
-            (vec![], frame(60, &[(L, 1, state::CATCH)])),
-            // l9 shoots at 70; r9 tries a shot of its own at 72 (its kick
-            // fails) in the step r1 catches l9's shot: caught, for the left
-            // (a right intent does not drop the left shot in flight).
-            (vec![intent(70, L, 9)], frame(71, &[(L, 9, state::KICK)])),
-            (vec![intent(72, R, 9)], frame(73, &[(R, 9, state::KICK | state::KICK_FAULT), (R, 1, state::CATCH)])),
-            (vec![], frame(74, &[(L, 1, state::CATCH)])),
-        ]);
-        assert_eq!(caught, [3, 1], "left's shots caught by r1, right's by l1");
-    }
 
     #[test]
     fn the_paired_schedule_matches_pythons() {

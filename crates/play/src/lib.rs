@@ -5,7 +5,8 @@
 //!   from the engine's events ([`TeamStats`]), the shot intents, and
 //!   optionally the rcssserver logs (rcg + rcl, gzip or not);
 //! * [`MatchObserver`]: sees every logged frame and every shot intent as
-//!   the match runs (live shot mining plugs in here; `()` = nothing);
+//!   the match runs (`()` = nothing); [`LiveMiner`] mines the shots live
+//!   and has the detector judge every intent's fate;
 //! * [`play_tournament`]: a round robin on worker threads, deterministic
 //!   whatever the number of workers.
 //! * [`play_experiment`]: the paper's experiment, two teams of one preset
@@ -23,6 +24,7 @@ mod error;
 mod experiment;
 mod goalie_bench;
 mod intent;
+mod live;
 mod runner;
 mod stats;
 mod tournament;
@@ -30,6 +32,7 @@ mod tournament;
 pub use config::{LogOptions, MatchConfig, MatchSeeds};
 pub use error::MatchError;
 pub use intent::{intent_features, planned_velocity};
+pub use live::LiveMiner;
 pub use goalie_bench::{bench_goalie, BenchOutcome, BenchShot, DistanceSummary, GoalieBenchConfig, GoalieBenchReport};
 pub use experiment::{paired_schedule, play_experiment, ExperimentConfig, ExperimentRow, ScheduledMatch};
 pub use runner::{max_steps, play_match, play_preset_match, MatchObserver, MatchResult, MatchStart, KICK_OFF_DELAY};

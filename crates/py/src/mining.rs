@@ -7,8 +7,9 @@ use goalmine_core::Profile;
 use goalmine_engine::lab;
 use goalmine_log::LogError;
 use goalmine_mining::{
-    extract_logs, DetectorOptions, ExtractOptions, LogShots, ShotDetector, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
+    extract_logs, DetectorOptions, ExtractOptions, Fate, KickFate, LogShots, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
 };
+use goalmine_play::LiveMiner;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -157,127 +158,13 @@ pub fn extract_files<'py>(
     Ok(d)
 }
 
-// -- live shot mining in tournaments ----------------------------------------------------------
-
-/// Player state bits that mean a touch of the ball (or a try at one), kept
-/// in the live touch log for the detection-quality check.
-const TOUCH_BITS: u32 = goalmine_core::state::KICK
-    | goalmine_core::state::KICK_FAULT
-    | goalmine_core::state::CATCH
-    | goalmine_core::state::CATCH_FAULT
-    | goalmine_core::state::TACKLE
-    | goalmine_core::state::TACKLE_FAULT
-    | goalmine_core::state::BALL_TO_PLAYER
-    | goalmine_core::state::PLAYER_TO_BALL;
-
-/// One match watched live: a [`ShotDetector`] fed with every frame the game
-/// log would hold, the shot intents (with the index of the frame that shows
-/// each kick), and an independent record of what happened to the ball (who
-/// touched it, play mode changes) so that the detector can be checked
-/// against the teams' intents without the frames.
-#[derive(Default)]
-pub struct LiveMiner {
-    detector: Option<ShotDetector>,
-    frames: u32,
-    last_mode: Option<goalmine_core::PlayMode>,
-    /// (frame index showing the kick, intent).
-    pub intents: Vec<(u32, goalmine_play::ShotIntent)>,
-    /// Touch log: frame index, game time, side (0 left, 1 right), unum, state bits & [`TOUCH_BITS`].
-    pub touch_seq: Vec<u32>,
-    pub touch_time: Vec<u32>,
-    pub touch_side: Vec<u8>,
-    pub touch_unum: Vec<u8>,
-    pub touch_flags: Vec<u32>,
-    /// Play mode changes: frame index, game time, mode name.
-    pub mode_seq: Vec<u32>,
-    pub mode_time: Vec<u32>,
-    pub mode_name: Vec<&'static str>,
-    pub found: goalmine_mining::Detections,
-    /// Per intent: the ball (position, velocity; global) in the frame that shows the kick.
-    pub kicked_ball: Vec<[f64; 4]>,
-    /// What the intents' shot variables need: the match's physics and types,
-    /// and the last frame (the one the shooter decided on).
-    profile: Option<goalmine_core::Profile>,
-    player_types: Vec<goalmine_core::PlayerType>,
-    last_frame: Option<goalmine_core::Frame>,
-    /// Per intent: the cycle of the frame the shooter saw (the detected
-    /// shot's `cycle`) and mining's shot variables of the planned kick
-    /// (`goalmine_play::intent_features`; NaN before the first frame).
-    pub intent_cycle: Vec<u32>,
-    pub intent_features: Vec<goalmine_mining::Features>,
-}
-
-impl LiveMiner {
-    /// Ends the stream: the detector's last kicks resolved.
-    pub fn finish(&mut self) {
-        if let Some(d) = self.detector.take() {
-            self.found = d.finish();
-        }
-    }
-}
-
-impl goalmine_play::MatchObserver for LiveMiner {
-    fn start(&mut self, start: &goalmine_play::MatchStart<'_>) {
-        self.detector = Some(ShotDetector::new(start.profile, DetectorOptions::default()).with_player_types(start.player_types.to_vec()));
-        self.profile = Some(start.profile.clone());
-        self.player_types = start.player_types.to_vec();
-    }
-
-    fn frame(&mut self, frame: &goalmine_core::Frame) {
-        let seq = self.frames;
-        self.frames += 1;
-        if let Some(d) = self.detector.as_mut() {
-            d.push(frame);
-        }
-        if self.last_mode != Some(frame.play_mode) {
-            self.last_mode = Some(frame.play_mode);
-            self.mode_seq.push(seq);
-            self.mode_time.push(frame.time);
-            self.mode_name.push(frame.play_mode.name());
-        }
-        // The intents reported just before this frame are shown kicked in it.
-        while self.kicked_ball.len() < self.intents.len() && self.intents[self.kicked_ball.len()].0 <= seq {
-            let b = &frame.ball;
-            self.kicked_ball.push([b.pos.x, b.pos.y, b.vel.x, b.vel.y]);
-        }
-        for p in &frame.players {
-            let bits = p.state & TOUCH_BITS;
-            if bits != 0 && p.is_enabled() {
-                self.touch_seq.push(seq);
-                self.touch_time.push(frame.time);
-                self.touch_side.push(p.side.index() as u8);
-                self.touch_unum.push(p.unum);
-                self.touch_flags.push(bits);
-            }
-        }
-        match self.last_frame.as_mut() {
-            Some(last) => last.clone_from(frame),
-            None => self.last_frame = Some(frame.clone()),
-        }
-    }
-
-    fn intent(&mut self, intent: &goalmine_play::ShotIntent) {
-        // Reported before the frame that shows the kick: that frame's index is `frames`.
-        self.intents.push((self.frames, *intent));
-        // The detector computes a kick's variables in the frame before the
-        // one showing it, with the sigma of its (default) options: the same here.
-        let (cycle, features) = match (&self.last_frame, &self.profile) {
-            (Some(seen), Some(profile)) => {
-                (seen.time, goalmine_play::intent_features(seen, intent, profile, &self.player_types, DetectorOptions::default().sigma))
-            }
-            _ => (intent.time, [f64::NAN; goalmine_mining::N_FEATURES]),
-        };
-        self.intent_cycle.push(cycle);
-        self.intent_features.push(features);
-    }
-}
-
 /// The live record of one match as Python objects: `intents` (columns, with
-/// `seq`, the index of the frame showing the kick), `touches` and `modes`
-/// (columns), and `frames`; `intent_features` (columns `match`, `cycle`,
-/// `side`, `shooter_unum` and every shot variable: the planned kick's, one
-/// row per intent, to join to the detected shots by match, cycle, side and
-/// shooter).
+/// `seq`, the index of the frame showing the kick), `fates` (one row per
+/// intent: the detector's judgement of what became of its kick, see
+/// `goalmine_mining::KickFate`), `intent_features` (columns `match`,
+/// `cycle`, `side`, `shooter_unum` and every shot variable: the planned
+/// kick's, one row per intent, to join to the detected shots by match,
+/// cycle, side and shooter), and `frames`.
 pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let i = PyDict::new(py);
@@ -289,12 +176,23 @@ pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyR
     i.set_item("target_x", m.intents.iter().map(|(_, x)| x.target.x).collect::<Vec<_>>())?;
     i.set_item("target_y", m.intents.iter().map(|(_, x)| x.target.y).collect::<Vec<_>>())?;
     i.set_item("speed", m.intents.iter().map(|(_, x)| x.speed).collect::<Vec<_>>())?;
-    let ball = |k: usize| -> Vec<f64> { (0..m.intents.len()).map(|j| m.kicked_ball.get(j).map_or(f64::NAN, |b| b[k])).collect() };
-    i.set_item("ball_x", ball(0))?;
-    i.set_item("ball_y", ball(1))?;
-    i.set_item("ball_vx", ball(2))?;
-    i.set_item("ball_vy", ball(3))?;
     d.set_item("intents", i)?;
+    let fates = &m.found.fates;
+    let k = PyDict::new(py);
+    k.set_item("fate", fates.iter().map(|k| k.fate.name()).collect::<Vec<_>>())?;
+    k.set_item("shot", fates.iter().map(|k| k.fate.is_shot()).collect::<Vec<_>>())?;
+    let touch = |k: &KickFate| match k.fate {
+        Fate::Ended { touch: Some(t), .. } => t.kind.name(),
+        _ => "",
+    };
+    k.set_item("touch", fates.iter().map(touch).collect::<Vec<_>>())?;
+    k.set_item("kick_seq", fates.iter().map(|k| k.kick_frame).collect::<Vec<_>>())?;
+    k.set_item("fate_seq", fates.iter().map(|k| k.fate_frame).collect::<Vec<_>>())?;
+    k.set_item("path_y", fates.iter().map(|k| k.path_y).collect::<Vec<_>>())?;
+    k.set_item("line_speed", fates.iter().map(|k| k.goal_line_speed).collect::<Vec<_>>())?;
+    k.set_item("within_margin", fates.iter().map(|k| k.within_margin).collect::<Vec<_>>())?;
+    k.set_item("goal_directed", fates.iter().map(|k| k.goal_directed).collect::<Vec<_>>())?;
+    d.set_item("fates", k)?;
     let f = PyDict::new(py);
     f.set_item("match", vec![match_index; m.intent_features.len()])?;
     f.set_item("cycle", &m.intent_cycle)?;
@@ -304,18 +202,6 @@ pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyR
         f.set_item(*name, m.intent_features.iter().map(|x| x[k]).collect::<Vec<_>>())?;
     }
     d.set_item("intent_features", f)?;
-    let t = PyDict::new(py);
-    t.set_item("seq", &m.touch_seq)?;
-    t.set_item("time", &m.touch_time)?;
-    t.set_item("side", m.touch_side.iter().map(|&s| if s == 0 { "l" } else { "r" }).collect::<Vec<_>>())?;
-    t.set_item("unum", m.touch_unum.iter().map(|&u| u32::from(u)).collect::<Vec<_>>())?;
-    t.set_item("flags", &m.touch_flags)?;
-    d.set_item("touches", t)?;
-    let md = PyDict::new(py);
-    md.set_item("seq", &m.mode_seq)?;
-    md.set_item("time", &m.mode_time)?;
-    md.set_item("mode", &m.mode_name)?;
-    d.set_item("modes", md)?;
-    d.set_item("frames", m.frames)?;
+    d.set_item("frames", m.frames())?;
     Ok(d)
 }

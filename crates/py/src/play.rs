@@ -238,7 +238,8 @@ pub fn play_tournament_shots<'py>(
     log_dir: Option<String>,
     gzip: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    use crate::mining::{live_dict, shot_table_dict, LiveMiner};
+    use crate::mining::{live_dict, shot_table_dict};
+    use goalmine_play::LiveMiner;
     use goalmine_mining::{Provenance, ShotTable};
 
     let presets = teams.iter().map(|t| preset("teams", t)).collect::<Result<Vec<_>, _>>()?;

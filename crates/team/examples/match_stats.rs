@@ -1,11 +1,14 @@
-//! Plays N full matches between two presets and prints goals, shots, catches
-//! and play-mode counts per match, and the wall time per match.
+//! Plays N full matches between two presets and prints goals, shots (the
+//! teams' intents and mining's detector over the frames), what the detector
+//! judged of each intent, catches and play-mode counts per match, and the
+//! wall time per match.
 //!
 //! `cargo run --release -p goalmine-team --example match_stats -- [LEFT] [RIGHT] [N] [PROFILE] [SEED]`
 //! (defaults: mid mid 10 v19 1).
 
 use goalmine_core::{Frame, PlayMode, PlayerId, Profile, Side};
 use goalmine_engine::{step, trainer, Event, EventSink, Observation, RefereeCall, World};
+use goalmine_mining::{DetectorOptions, Fate, KickFate, Outcome, ShotDetector};
 use goalmine_team::{preset, Team};
 use std::collections::BTreeMap;
 use std::time::Instant;
@@ -15,10 +18,6 @@ struct Stats {
     /// Print kicks and catches between these cycles (env TRACE=FROM-TO).
     trace: Option<(u32, u32)>,
     ball_x: f64,
-    /// A shot on its way: (shooter side, the shot's kick already seen).
-    pending_shot: Option<(usize, bool)>,
-    /// Shot outcomes: goal, caught, wide (goal kick or corner), touched by someone else first.
-    outcomes: [u32; 4],
     goals: [u32; 2],
     catches: [u32; 2],
     kicks: [u32; 2],
@@ -39,26 +38,6 @@ impl EventSink for Stats {
                     println!("    {t}: {e:?}")
                 }
                 _ => {}
-            }
-        }
-        if let Some((side, seen)) = self.pending_shot {
-            let outcome = match *e {
-                Event::Goal { .. } => Some(0),
-                Event::Catch { success: true, .. } => Some(1),
-                Event::Referee(RefereeCall::PlayMode(
-                    PlayMode::GoalKickL | PlayMode::GoalKickR | PlayMode::CornerKickL | PlayMode::CornerKickR,
-                    _,
-                )) => Some(2),
-                Event::Kick { player, .. } | Event::BallCollision { player } if seen || player.side.index() != side => Some(3),
-                Event::Kick { .. } => {
-                    self.pending_shot = Some((side, true));
-                    None
-                }
-                _ => None,
-            };
-            if let Some(o) = outcome {
-                self.outcomes[o] += 1;
-                self.pending_shot = None;
             }
         }
         match *e {
@@ -104,29 +83,20 @@ impl EventSink for Stats {
     }
 }
 
-/// The same simple shot detector as used on the real logs: a kick whose ball
-/// heads into the goal mouth (+-1 m), fast enough to get there, from < 35 m.
-fn detected_shot(world: &World) -> Option<usize> {
-    let decay = world.profile.server.ball_decay;
-    for p in world.players.iter() {
-        if p.state & goalmine_core::state::KICK == 0 || p.state & goalmine_core::state::KICK_FAULT != 0 {
-            continue;
-        }
-        let sign = p.id.side.sign();
-        let gx = sign * 52.5;
-        let b = world.ball.pos;
-        let v = world.ball.vel / decay;
-        if v.x * sign <= 0.0 || v.norm() < 1.2 {
-            continue;
-        }
-        let t = (gx - b.x) / v.x;
-        let y = b.y + v.y * t;
-        let dist = ((gx - b.x).powi(2) + (y - b.y).powi(2)).sqrt();
-        if y.abs() < 8.0 && v.norm() / (1.0 - decay) > dist && dist < 35.0 {
-            return Some(p.id.side.index());
-        }
+/// The detector's judgement of the intents (`[goal, caught, out, blocked, other]`).
+fn fate_counts(fates: &[KickFate]) -> [u32; 5] {
+    let mut n = [0; 5];
+    for k in fates {
+        let i = match k.fate {
+            Fate::Ended { outcome: Outcome::Goal, .. } => 0,
+            Fate::Ended { outcome: Outcome::Caught, .. } => 1,
+            Fate::Ended { outcome: Outcome::OutLeft | Outcome::OutRight, .. } => 2,
+            Fate::Ended { outcome: Outcome::Blocked, .. } => 3,
+            _ => 4,
+        };
+        n[i] += 1;
     }
-    None
+    n
 }
 
 fn main() {
@@ -153,7 +123,7 @@ fn main() {
     let mut seconds = 0.0;
     let mut detected_total = [0u32; 2];
     let mut kicks_total = [0u32; 2];
-    let mut outcomes = [0u32; 4];
+    let mut outcomes = [0u32; 5];
     for m in 0..n {
         let seed = seed0 + m;
         let mut world = World::new(profile.clone(), seed).expect("profile");
@@ -170,8 +140,9 @@ fn main() {
         let start = Instant::now();
         let mut steps = 0;
         let mut hist = [0u32; 11];
-        let mut detected = [0u32; 2];
-        let mut shots_seen = [0u32; 2];
+        // Mining's shot detector over the frames a log would hold, following every shot intent.
+        let mut detector = ShotDetector::new(&world.profile, DetectorOptions::default()).with_player_types(world.player_types.clone());
+        let mut s = [0usize; 2];
         while world.play_mode != PlayMode::TimeOver && steps < 20_000 {
             if world.play_mode == PlayMode::BeforeKickOff {
                 waited += 1;
@@ -181,6 +152,7 @@ fn main() {
                 }
             }
             world.write_frame(&mut frame);
+            detector.push(&frame);
             for (i, c) in commands.iter_mut().enumerate() {
                 *c = goalmine_core::ClientCommand::NONE;
                 if world.players[i].enabled {
@@ -190,10 +162,11 @@ fn main() {
                 }
             }
             stats.ball_x = world.ball.pos.x;
-            for t in &teams {
-                if t.stats().shots > shots_seen[t.side().index()] {
-                    shots_seen[t.side().index()] = t.stats().shots;
-                    stats.pending_shot = Some((t.side().index(), false));
+            // Intents of this cycle: the next frame shows their kicks.
+            for t in teams.iter_mut() {
+                for intent in t.take_intents() {
+                    detector.follow(intent.shooter);
+                    s[intent.shooter.side.index()] += 1;
                 }
             }
             step(&mut world, &commands, &mut stats);
@@ -203,15 +176,18 @@ fn main() {
                 let near = world.players.iter().min_by(|p, q| p.pos.dist(b).total_cmp(&q.pos.dist(b))).unwrap();
                 println!("  t {} {} ball ({:.1},{:.1}) v ({:.2},{:.2}) nearest {}{} {:.1}", world.time, world.play_mode, b.x, b.y, world.ball.vel.x, world.ball.vel.y, near.id.side.letter(), near.id.unum, near.pos.dist(b));
             }
-            if let Some(side) = detected_shot(&world) {
-                detected[side] += 1;
-            }
             if world.play_mode == PlayMode::PlayOn {
                 hist[((world.ball.pos.x + 55.0) / 10.0).clamp(0.0, 10.0) as usize] += 1;
             }
         }
+        world.write_frame(&mut frame);
+        detector.push(&frame);
         seconds += start.elapsed().as_secs_f64();
-        let s = [teams[0].take_intents().len(), teams[1].take_intents().len()];
+        let found = detector.finish();
+        let mut detected = [0u32; 2];
+        for shot in &found.shots {
+            detected[shot.shooter.side.index()] += 1;
+        }
         if std::env::var_os("TEAM_STATS").is_some() {
             println!(
                 "  kept after kick: {:.2} {:.2}; in the final third {:.2} {:.2} ({} {})",
@@ -240,7 +216,7 @@ fn main() {
             total.catches[i] += stats.catches[i];
             shots[i] += s[i];
         }
-        for (total, o) in outcomes.iter_mut().zip(stats.outcomes) {
+        for (total, o) in outcomes.iter_mut().zip(fate_counts(&found.fates)) {
             *total += o;
         }
         for (k, v) in stats.modes {
@@ -260,16 +236,17 @@ fn main() {
         (total.catches[0] + total.catches[1]) as f64 / nf
     );
     println!(
-        "detected shots/match (the real-log detector) {:.2}, kicks/match {:.0}",
+        "detected shots/match (mining's shot detector) {:.2}, kicks/match {:.0}",
         (detected_total[0] + detected_total[1]) as f64 / nf,
         (kicks_total[0] + kicks_total[1]) as f64 / nf
     );
     println!(
-        "shot outcomes per match: goal {:.2}, caught {:.2}, wide {:.2}, touched first by another player {:.2}",
+        "intents per match by the detector's fate: goal {:.2}, caught {:.2}, out {:.2}, blocked {:.2}, other {:.2}",
         outcomes[0] as f64 / nf,
         outcomes[1] as f64 / nf,
         outcomes[2] as f64 / nf,
-        outcomes[3] as f64 / nf
+        outcomes[3] as f64 / nf,
+        outcomes[4] as f64 / nf
     );
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();
