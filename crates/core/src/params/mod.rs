@@ -123,6 +123,10 @@ mod tests {
         assert!(sp.set_by_name("log_date_format", "\"%Y\"").unwrap());
         assert_eq!(sp.log_date_format, "%Y");
         assert!(!sp.set_by_name("clang_win_size", "300").unwrap());
+        // rcssserver 19 writes `(pen_coach_moves_players 1)`; on by default.
+        assert!(sp.pen_coach_moves_players);
+        assert!(sp.set_by_name("pen_coach_moves_players", "0").unwrap());
+        assert!(!sp.pen_coach_moves_players);
         assert_eq!(sp.ball_speed_max, 2.7);
         let err = sp.set_by_name("ball_decay", "abc").unwrap_err();
         assert_eq!(err.kind(), "param_bad_value");

@@ -228,6 +228,10 @@ param_table! {
         pen_taken_wait: i64 = 150,
         /// Cycles before the setup of a penalty.
         pen_before_setup_wait: i64 = 10,
+        /// In a shoot-out the referee puts misplaced players back (the kicker
+        /// next to the ball, its goalie beside the goal, the others in the
+        /// centre circle) instead of calling a foul.
+        pen_coach_moves_players: bool = true,
         /// Illegal defence: players counted (0 = off).
         illegal_defense_number: i64 = 0,
         /// Below this speed (m/cycle) the ball counts as stopped.

@@ -410,3 +410,28 @@ fn a_kick_by_a_defending_field_player_counts_as_a_goal() {
     score[a.index()] = 1;
     assert_eq!(w.penalty_score, Some(score));
 }
+
+#[test]
+fn without_pen_coach_moves_players_a_misplaced_side_is_a_foul() {
+    // The kicking side's goalie stands in its own goal (to_shoot_out puts it
+    // at x = +-50), not beside the goal used as PenaltyRef wants.
+    for coach in [true, false] {
+        let mut p = profile();
+        p.server.pen_coach_moves_players = coach;
+        let (mut w, mut rec) = to_shoot_out(p, 1);
+        let t = w.play_mode.side().unwrap();
+        while matches!(w.play_mode, PlayMode::PenaltySetupL | PlayMode::PenaltySetupR) {
+            idle(&mut w, 1, &mut rec);
+        }
+        if coach {
+            // The referee moved the goalie beside the goal: the kick goes ahead.
+            assert_eq!(w.play_mode, mode("ready", t));
+            let g = w.players.iter().find(|q| q.goalie && q.id.side == t).unwrap();
+            assert!(g.pos.x.abs() > 52.5 && g.pos.y.abs() > 20.0, "{:?}", g.pos);
+            assert_eq!(w.referee.penalty.fouls, [0, 0]);
+        } else {
+            assert_eq!(w.play_mode, mode("miss", t), "a foul of the kicking side is a miss");
+            assert_eq!(w.referee.penalty.fouls[t.index()], 1);
+        }
+    }
+}

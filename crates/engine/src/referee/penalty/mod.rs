@@ -56,10 +56,6 @@ use placement::{check_players, put_back};
 use score::{foul, record};
 use serde::{Deserialize, Serialize};
 
-/// rcssserver's `pen_coach_moves_players` (default on, and on in the real log);
-/// not in goalmine's ServerParams yet.
-const PEN_COACH_MOVES_PLAYERS: bool = true;
-
 /// Why a penalty ended, as PenaltyRef's calls name it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum PenaltyEnd {
@@ -214,7 +210,7 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) {
     }
     let mut ok_l = check_players(world, Side::Left);
     let mut ok_r = check_players(world, Side::Right);
-    let coach = PEN_COACH_MOVES_PLAYERS;
+    let coach = world.profile.server.pen_coach_moves_players;
     if coach && (is_ready(mode) || is_taken(mode)) {
         (ok_l, ok_r) = put_back(world, ok_l, ok_r);
     }
@@ -227,7 +223,7 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) {
 
 fn timeout(world: &mut World, mut ok_l: bool, mut ok_r: bool, sink: &mut impl EventSink) {
     let mode = world.play_mode;
-    if PEN_COACH_MOVES_PLAYERS && is_setup(mode) {
+    if world.profile.server.pen_coach_moves_players && is_setup(mode) {
         (ok_l, ok_r) = put_back(world, ok_l, ok_r);
     }
     let t = taker(world);
