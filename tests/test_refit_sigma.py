@@ -1,5 +1,5 @@
 """Shot extraction's ``sigma="refit"`` is the engine's one refit of Kok's law
-(``lab::refit_kok_sigma``: 5000 kicks from rest, seed 0x53_4947_4d41, spread at 5..40 m), the
+(``lab::kick_noise_fit``: 5000 kicks from rest, seed 0x53_4947_4d41, spread at 5..40 m), the
 same measurement the teams' ``refit`` shoot policies use (crates/team/tests: model_policies)."""
 
 from __future__ import annotations

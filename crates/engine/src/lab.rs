@@ -114,13 +114,13 @@ pub fn kick_noise(
 }
 
 
-/// Kicks measured by [`refit_kok_sigma`] (the fitted A varies by ~5 % between
+/// Kicks measured by [`kick_noise_fit`] (the fitted A varies by ~5 % between
 /// seeds at 1000 kicks, ~1 % at 5000; 5000 kicks take ~70 ms, once per
 /// profile per process).
 pub const REFIT_TRIALS: usize = 5000;
-/// Seed of [`refit_kok_sigma`]'s measurement (fixed: the refit is a pure function of the profile).
+/// Seed of [`kick_noise_fit`]'s measurement (fixed: the refit is a pure function of the profile).
 pub const REFIT_SEED: u64 = 0x0053_4947_4d41; // "SIGMA"
-/// Distances (m) at which [`refit_kok_sigma`] measures the spread: 5, 10, ..., 40.
+/// Distances (m) at which [`kick_noise_fit`] measures the spread: 5, 10, ..., 40.
 pub const REFIT_DISTANCES: [f64; 8] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0];
 
 /// Refits measured so far in this process, keyed by everything of the
@@ -133,13 +133,13 @@ fn refit_key(profile: &Profile) -> String {
     format!("{:?}", (&profile.server, &profile.player, &profile.rules))
 }
 
-/// Kok et al.'s law sigma(d) = -A ln(1 - d / D_max) refitted to `profile`:
+/// The kick-noise fit of `profile`: Kok et al.'s law sigma(d) = -A ln(1 - d / D_max) refitted to it,
 /// `(A, D_max)`, A by least squares on [`kick_noise`] ([`REFIT_TRIALS`] full
 /// kicks from rest, seed [`REFIT_SEED`], spread at [`REFIT_DISTANCES`]) and
 /// D_max the farthest travel of a kick. Kok's own `(KOK_A, KOK_D_MAX)` when
 /// the measurement cannot give a finite fit. Measured once per profile per
 /// process: the one refit that shot mining and the shoot policies share.
-pub fn refit_kok_sigma(profile: &Profile) -> (f64, f64) {
+pub fn kick_noise_fit(profile: &Profile) -> (f64, f64) {
     let key = refit_key(profile);
     let lock = || REFITS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(&(_, fit)) = lock().iter().find(|(k, _)| *k == key) {

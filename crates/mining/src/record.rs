@@ -195,6 +195,9 @@ pub struct KickFate {
     /// (m/cycle, negative when it stops short; NaN with `path_y`): what
     /// [`crate::DetectorOptions::min_goal_line_speed`] is compared with.
     pub goal_line_speed: f64,
+    /// That path crosses the goal line within the posts plus the detector's
+    /// margin (the paper's "towards the goal", without the speed tests).
+    pub within_margin: bool,
     /// The kick passes the detector's test for a candidate at that goal
     /// (posts + margin, kick and goal-line speeds): it would be in the
     /// detector's shots or blocked kicks.

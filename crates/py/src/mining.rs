@@ -38,7 +38,7 @@ fn sigma_for(profile: &Profile, refit: bool) -> SigmaModel {
     if !refit {
         return SigmaModel::KOK;
     }
-    let (a, d_max) = lab::refit_kok_sigma(profile);
+    let (a, d_max) = lab::kick_noise_fit(profile);
     SigmaModel { a, d_max }
 }
 

@@ -222,17 +222,17 @@ fn dash_direction_rates() {
 
 #[test]
 fn the_refit_of_kok_sigma_is_the_fixed_measurement_and_its_cache_tells_profiles_apart() {
-    use goalmine_engine::lab::{refit_kok_sigma, REFIT_DISTANCES, REFIT_SEED, REFIT_TRIALS};
+    use goalmine_engine::lab::{kick_noise_fit, REFIT_DISTANCES, REFIT_SEED, REFIT_TRIALS};
     for profile in [Profile::v19(), Profile::v11()] {
         let r = kick_noise(&profile, REFIT_TRIALS, REFIT_SEED, &REFIT_DISTANCES, KickSource::Kick).unwrap();
-        assert_eq!(refit_kok_sigma(&profile), (r.fit_a, r.d_max), "{}", profile.name);
-        assert_eq!(refit_kok_sigma(&profile), (r.fit_a, r.d_max), "{} (cached)", profile.name);
+        assert_eq!(kick_noise_fit(&profile), (r.fit_a, r.d_max), "{}", profile.name);
+        assert_eq!(kick_noise_fit(&profile), (r.fit_a, r.d_max), "{} (cached)", profile.name);
     }
     // A parameter the old extraction cache left out: a cached v19 refit must
     // not answer for a profile whose left kickers are noisier.
     let mut noisy = Profile::v19();
     noisy.server.kick_rand_factor_l *= 4.0;
-    let (a19, _) = refit_kok_sigma(&Profile::v19());
-    let (a_noisy, _) = refit_kok_sigma(&noisy);
+    let (a19, _) = kick_noise_fit(&Profile::v19());
+    let (a_noisy, _) = kick_noise_fit(&noisy);
     assert!(a_noisy > a19 * 1.05, "noisier kicks, A {a_noisy} vs {a19}");
 }

@@ -8,7 +8,7 @@
 //! layouts are not given by the spec. v3 records no tackle counter, no stamina
 //! capacity, no focus point, no attention target and only 16 state bits.
 
-use super::reader::Ctx;
+use super::backend::Ctx;
 use super::{Message, Record, TeamRecord};
 use crate::error::LogError;
 use crate::input::Source;

@@ -1,7 +1,7 @@
 //! JSON game logs (rcssserver 17 `ULG6`+array, 18 `JSON`, 19 `[`): a bounded
 //! scanner cuts the top-level array into elements, each parsed with serde_json.
 
-use super::reader::Ctx;
+use super::backend::Ctx;
 use super::{Message, Record, TeamRecord};
 use crate::error::{LogError, Location};
 use crate::input::Source;

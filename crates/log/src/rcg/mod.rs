@@ -1,6 +1,7 @@
 //! Game logs (.rcg): the record model, format detection, streaming readers
 //! for binary v3, text v4/v5/v6 and JSON, and the text writer.
 
+mod backend;
 mod binary_v3;
 mod detect;
 mod json;
@@ -9,7 +10,8 @@ pub(crate) mod text;
 mod write;
 
 pub use detect::{detect_format, Format};
-pub use reader::{read_param_line, read_rcg, read_rcg_with, RcgReader, ReadOptions};
+pub use backend::ReadOptions;
+pub use reader::{read_param_line, read_rcg, read_rcg_with, RcgReader};
 pub use write::{RcgWriter, WriteVersion};
 
 use crate::error::Warning;

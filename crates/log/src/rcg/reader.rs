@@ -2,53 +2,16 @@
 //! fills each show's play mode, score and stoppage counter from the records
 //! before it.
 
+use super::backend::{Ctx, ReadOptions};
 use super::binary_v3::V3Backend;
 use super::json::JsonBackend;
 use super::text::{self, HeaderKind, PErr};
 use super::{detect_format, Format, Header, Rcg, Record};
 use crate::error::{excerpt, LogError, Location, Warning};
-use crate::input::{read_line, Source, MAX_RECORD};
+use crate::input::{read_line, Source};
 use goalmine_core::{Frame, PlayMode};
 use std::io::BufRead;
 use std::path::Path;
-
-/// How tolerant a read is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ReadOptions {
-    /// Skip malformed records with a warning instead of failing.
-    pub lenient: bool,
-    /// Longest record accepted (bytes).
-    pub max_record: usize,
-}
-
-impl Default for ReadOptions {
-    fn default() -> Self {
-        ReadOptions { lenient: false, max_record: MAX_RECORD }
-    }
-}
-
-impl ReadOptions {
-    /// Lenient reading: malformed records become warnings.
-    pub fn lenient() -> Self {
-        ReadOptions { lenient: true, ..Default::default() }
-    }
-}
-
-/// What a backend needs besides the byte source.
-pub(crate) struct Ctx<'a> {
-    pub header: &'a mut Header,
-    pub warnings: &'a mut Vec<Warning>,
-    pub opts: ReadOptions,
-    pub loc: &'a Location,
-}
-
-impl Ctx<'_> {
-    pub fn warn(&mut self, loc: Location, kind: &'static str, message: impl Into<String>) {
-        if self.warnings.len() < 10_000 {
-            self.warnings.push(Warning { loc, kind, message: message.into() });
-        }
-    }
-}
 
 enum Backend {
     Text(TextBackend),

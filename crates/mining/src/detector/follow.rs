@@ -21,6 +21,7 @@ impl ShotDetector {
             kick_frame: self.frames,
             path_y: f64::NAN,
             goal_line_speed: f64::NAN,
+            within_margin: false,
             goal_directed: false,
             fate: Fate::InFlight,
             fate_frame: self.frames,
@@ -88,6 +89,7 @@ impl ShotDetector {
             fate.goal_directed = matches!(goal, Some((_, false)));
             if let Some(y) = path_crossing(b, ball_vel, x) {
                 fate.path_y = y * normalised;
+                fate.within_margin = y.abs() <= self.profile.server.goal_half_width() + self.opts.margin;
                 fate.goal_line_speed = goal_line_speed(b, ball_vel, x, self.profile.server.ball_decay);
             }
             let flight = Flight { shooter, goal_side, own_goal_direction: false, cycles: 0 };

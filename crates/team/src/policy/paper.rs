@@ -28,7 +28,7 @@ pub enum SigmaChoice {
     Kok,
     /// The same law refitted to the match's physics profile: `A` by least
     /// squares on the engine's own kick-noise measurement
-    /// (`goalmine_engine::lab::refit_kok_sigma`, the one refit shot mining
+    /// (`goalmine_engine::lab::kick_noise_fit`, the one refit shot mining
     /// uses too: [`REFIT_TRIALS`] full kicks from rest, seed [`REFIT_SEED`],
     /// spread at 5, 10, ..., 40 m) with D_max = farthest kick travel;
     /// measured once per profile per process.
@@ -128,10 +128,10 @@ fn feature_index(name: &str) -> Result<usize, PolicyError> {
 }
 
 /// Kok's law refitted to `profile` (see [`SigmaChoice::Refit`]): the engine's
-/// one refit ([`goalmine_engine::lab::refit_kok_sigma`], shared with shot
+/// one refit ([`goalmine_engine::lab::kick_noise_fit`], shared with shot
 /// mining), as mining's [`SigmaModel`].
 pub fn refit_sigma(profile: &Profile) -> SigmaModel {
-    let (a, d_max) = goalmine_engine::lab::refit_kok_sigma(profile);
+    let (a, d_max) = goalmine_engine::lab::kick_noise_fit(profile);
     SigmaModel { a, d_max }
 }
 

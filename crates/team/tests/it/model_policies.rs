@@ -362,10 +362,10 @@ fn the_planned_shot_is_made_in_one_kick_at_the_planned_velocity() {
 #[test]
 fn the_policies_refit_is_the_engine_one_that_mining_uses() {
     // Shot extraction (`goalmine._core.extract_files(sigma="refit")`) reads
-    // `lab::refit_kok_sigma` too: one measurement, one A per profile.
+    // `lab::kick_noise_fit` too: one measurement, one A per profile.
     for profile in [goalmine_core::Profile::v19(), goalmine_core::Profile::v11()] {
         let s = goalmine_team::refit_sigma(&profile);
-        let (a, d_max) = goalmine_engine::lab::refit_kok_sigma(&profile);
+        let (a, d_max) = goalmine_engine::lab::kick_noise_fit(&profile);
         assert_eq!((s.a, s.d_max), (a, d_max), "{}", profile.name);
         let r = goalmine_engine::lab::kick_noise(&profile, goalmine_team::REFIT_TRIALS, goalmine_team::REFIT_SEED, &goalmine_engine::lab::REFIT_DISTANCES, goalmine_engine::lab::KickSource::Kick).unwrap();
         assert_eq!(s.a, r.fit_a, "{}", profile.name);

@@ -35,7 +35,7 @@ fn a_goal_directed_kick_has_the_fate_of_the_shot_detected() {
     let k = d.fates[0];
     assert_eq!(k.fate, Fate::Ended { outcome: d.shots[0].outcome, touch: None, end_mode: Some(PlayMode::GoalL) });
     assert_eq!((k.shooter, k.cycle, k.kick_frame, k.fate_frame, k.fate_cycle), (L9, 100, 1, 7, d.shots[0].outcome_cycle));
-    assert!(k.goal_directed && k.fate.is_shot() && k.fate.name() == "goal");
+    assert!(k.goal_directed && k.within_margin && k.fate.is_shot() && k.fate.name() == "goal");
     // From (40, 0) at (2.5, 0.5): y = 0.5 * 12.5 / 2.5 at the line; the speed
     // falls by (1 - 0.94) per metre of a 12.5 / cos path.
     let v = 2.5f64.hypot(0.5);
@@ -50,7 +50,7 @@ fn a_wide_kick_is_no_candidate_but_its_fate_is_judged() {
     let d = follow(&frames, &[(1, L9)]);
     assert!(d.shots.is_empty() && d.blocked.is_empty());
     let k = d.fates[0];
-    assert!(!k.goal_directed && (k.path_y - 12.5).abs() < 1e-12);
+    assert!(!k.goal_directed && !k.within_margin && (k.path_y - 12.5).abs() < 1e-12);
     assert_eq!(k.fate.name(), "out_right");
     assert!(k.fate.is_shot(), "over the goal line untouched: an outcome of the shot rule");
 }
@@ -112,7 +112,7 @@ fn a_kick_still_rolling_when_the_stream_ends_is_interrupted_there() {
     let Fate::Ended { outcome: Outcome::Interrupted, touch: Some(t), .. } = d.fates[0].fate else { panic!("{:?}", d.fates[0]) };
     assert_eq!(t.kind, TouchKind::EndOfStream);
     // From 32.5 m at 1.5 m/cycle the noise-free ball stops short (1.5 - 0.06 x 32.5 < 0): no candidate.
-    assert!(d.fates[0].goal_line_speed < 0.0 && !d.fates[0].goal_directed);
+    assert!(d.fates[0].goal_line_speed < 0.0 && d.fates[0].within_margin && !d.fates[0].goal_directed);
     // Asked for before the first frame: nothing can show that kick.
     let d = follow(&frames[1..], &[(0, L9)]);
     assert_eq!(d.fates[0].fate, Fate::NoKick);
