@@ -10,10 +10,7 @@ use goalmine_play::{play_preset_match, play_tournament, LogOptions, MatchConfig,
 use std::time::Duration;
 
 fn mid() -> Preset {
-    goalmine_team::preset("mid").unwrap_or_else(|| {
-        let all = goalmine_team::presets();
-        all[all.len() / 2].clone()
-    })
+    goalmine_team::preset("mid").expect("the mid preset, the reference team")
 }
 
 fn bench_match(c: &mut Criterion) {

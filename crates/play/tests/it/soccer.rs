@@ -8,10 +8,7 @@ use goalmine_core::{Frame, PlayMode, Profile, Vec2};
 use goalmine_play::{play_tournament_with, MatchObserver, Preset, TournamentConfig};
 
 fn mid() -> Preset {
-    goalmine_team::preset("mid").unwrap_or_else(|| {
-        let all = goalmine_team::presets();
-        all[all.len() / 2].clone()
-    })
+    goalmine_team::preset("mid").expect("the mid preset, the reference team")
 }
 
 fn workers() -> usize {
