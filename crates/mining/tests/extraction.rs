@@ -17,12 +17,17 @@ fn dir() -> PathBuf {
     root.join("rcssserver-19")
 }
 
-fn logs() -> Vec<String> {
+/// The game logs, or None (the test skips, saying so) when the folder is absent.
+fn logs() -> Option<Vec<String>> {
     let mut v: Vec<String> = std::fs::read_dir(dir())
         .map(|d| d.filter_map(|e| e.ok().map(|e| e.path().display().to_string())).filter(|p| p.contains(".rcg")).collect())
         .unwrap_or_default();
     v.sort();
-    v
+    if v.is_empty() {
+        eprintln!("SKIPPED: {} not found", dir().display());
+        return None;
+    }
+    Some(v)
 }
 
 /// (file name part, show lines, goals incl. none of the shoot-out): the README of real-logs.
@@ -36,11 +41,7 @@ const TABLE: [(&str, u64, u32); 5] = [
 
 #[test]
 fn every_log_gives_its_shows_goals_teams_and_profile() {
-    let paths = logs();
-    if paths.is_empty() {
-        eprintln!("SKIPPED: shared/data/real-logs/rcssserver-19 not found");
-        return;
-    }
+    let Some(paths) = logs() else { return };
     assert_eq!(paths.len(), TABLE.len());
     for path in &paths {
         let (_, shows, goals) = TABLE.iter().find(|(name, ..)| path.contains(&format!("-{name}.rcg"))).expect("a log of the table");
@@ -71,11 +72,7 @@ fn aligned(t: &ShotTable, matches: &[goalmine_log::KickMatch]) -> usize {
 
 #[test]
 fn the_rcl_beside_a_log_confirms_its_kicks() {
-    let paths = logs();
-    if paths.is_empty() {
-        eprintln!("SKIPPED: shared/data/real-logs/rcssserver-19 not found");
-        return;
-    }
+    let Some(paths) = logs() else { return };
     let mut checked = 0;
     for path in &paths {
         let got = extract_log(path, &ExtractOptions::default()).unwrap();
@@ -100,11 +97,7 @@ fn the_rcl_beside_a_log_confirms_its_kicks() {
 
 #[test]
 fn many_logs_on_threads_give_the_files_in_order_and_failures_apart() {
-    let mut paths = logs();
-    if paths.is_empty() {
-        eprintln!("SKIPPED: shared/data/real-logs/rcssserver-19 not found");
-        return;
-    }
+    let Some(mut paths) = logs() else { return };
     paths.truncate(2);
     paths.insert(1, dir().join("no-such-log.rcg").display().to_string());
     let mut seen = vec![];
@@ -123,10 +116,7 @@ fn many_logs_on_threads_give_the_files_in_order_and_failures_apart() {
 
 #[test]
 fn every_kick_followed_has_the_fate_of_its_detected_shot() {
-    let Some(path) = logs().into_iter().next() else {
-        eprintln!("SKIPPED: shared/data/real-logs/rcssserver-19 not found");
-        return;
-    };
+    let Some(path) = logs().and_then(|v| v.into_iter().next()) else { return };
     let rcg = read_rcg(&path).unwrap();
     let profile = rcg.header.profile();
     let mut det = ShotDetector::new(&profile, DetectorOptions::default()).with_player_types(rcg.header.player_types.clone());
