@@ -4,7 +4,6 @@
 use crate::detach;
 use crate::error::Error;
 use goalmine_core::Profile;
-use goalmine_engine::lab;
 use goalmine_log::LogError;
 use goalmine_mining::{
     extract_logs, DetectorOptions, ExtractOptions, Fate, KickFate, LogShots, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
@@ -29,17 +28,6 @@ pub fn paper_feature_names() -> Vec<&'static str> {
 #[pyfunction]
 pub fn feature_table() -> Vec<(&'static str, &'static str, &'static str, bool)> {
     FEATURES.iter().map(|f| (f.name, f.unit, f.doc, f.paper)).collect()
-}
-
-/// Kok's sigma for a log's profile: Kok's fit, or the engine's one kick-noise
-/// fit (measured once per profile per process and shared with the teams'
-/// `refit` shoot policies).
-fn sigma_for(profile: &Profile, refit: bool) -> SigmaModel {
-    if !refit {
-        return SigmaModel::KOK;
-    }
-    let (a, d_max) = lab::kick_noise_fit(profile);
-    SigmaModel { a, d_max }
 }
 
 /// A [`ShotTable`] as `{column: list}` in the dataset's names, what
@@ -110,7 +98,8 @@ pub fn extract_files<'py>(
     let paths_in = paths.clone();
     let workers = if workers == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { workers };
     let results = detach::run(py, move || -> Result<Vec<Result<LogShots, LogError>>, Error> {
-        let sigma = move |p: &Profile| sigma_for(p, refit);
+        // Kok's fit, or the engine's one kick-noise fit (shared with the teams' `refit` policies).
+        let sigma = move |p: &Profile| if refit { goalmine_team::refit_sigma(p) } else { SigmaModel::KOK };
         let opts = ExtractOptions { detector, lenient, sigma: &sigma };
         let mut report = |done: usize, total: usize, path: &str| {
             if let Some(cb) = &progress {
