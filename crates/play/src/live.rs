@@ -6,7 +6,7 @@
 use crate::intent::intent_features;
 use crate::runner::{MatchObserver, MatchStart};
 use goalmine_core::{Frame, PlayerType, Profile};
-use goalmine_mining::{DetectorOptions, Detections, Features, ShotDetector, N_FEATURES};
+use goalmine_mining::{DetectorOptions, Detections, Features, Provenance, ShotDetector, ShotTable, N_FEATURES};
 use goalmine_team::ShotIntent;
 
 /// One match watched live.
@@ -35,6 +35,13 @@ impl LiveMiner {
     /// Frames seen.
     pub fn frames(&self) -> u32 {
         self.frames
+    }
+
+    /// Adds the shots and the blocked kicks found (after [`LiveMiner::finish`])
+    /// to `shots` and `blocked`, each row from `from`.
+    pub fn add_to(&self, from: &Provenance, shots: &mut ShotTable, blocked: &mut ShotTable) {
+        shots.extend(&self.found.shots, from);
+        blocked.extend(&self.found.blocked, from);
     }
 
     /// Ends the stream: the detector's last kicks resolved.

@@ -271,8 +271,7 @@ pub fn play_tournament_shots<'py>(
             right_team: record.right.clone(),
             profile: profile_name.clone(),
         };
-        shots.extend(&miner.found.shots, &from);
-        blocked.extend(&miner.found.blocked, &from);
+        miner.add_to(&from, &mut shots, &mut blocked);
         matches.append(record_dict(py, record)?)?;
         let l = live_dict(py, miner, record.spec.index)?;
         l.set_item("index", record.spec.index)?;
