@@ -164,7 +164,6 @@ pub const INERT_PARAMS: &[(&str, &str)] = &[
     ("landmark_file", "\"~/.rcssserver-landmark.xml\""),
     ("log_times", "0"),
     ("old_coach_hear", "0"),
-    ("pen_coach_moves_players", "1"),
     ("pen_random_winner", "0"),
     ("profile", "0"),
     ("send_comms", "0"),
