@@ -68,6 +68,10 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
                 }
                 continue;
             }
+            if st.connected() == 0 {
+                // Nobody to wait for: keep to 50 ms a cycle rather than spin.
+                idle(st, SYNCH_IDLE, stop)?;
+            }
             auto_kick_off(st);
             sense(st);
             think_and_wait(st, stop)?;
