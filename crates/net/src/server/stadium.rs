@@ -7,7 +7,11 @@ use super::params::{self, ObservationLengths, ProtocolParams};
 use super::player::{self, Context, Replies, Slot, ViewWidth};
 use super::socket::{message_text, ClientSocket, Listener, MAX_MESSAGE};
 use super::{ServeConfig, ServeError, ServeReport, ServerPorts};
-use goalmine_core::{PlayMode, PlayerId, Side};
+use goalmine_core::{PlayMode, PlayerId, Rng, Side};
+use super::see::{self, Landmark};
+use super::audio::{CoachAudio, Said};
+use super::coach::CoachConn;
+use super::monitor::MonitorConn;
 use goalmine_engine::{RefereeCall, World};
 use goalmine_log::rcl::Sender;
 use goalmine_log::{Header, LogRecorder, RecordOptions};
@@ -17,6 +21,7 @@ use std::net::SocketAddr;
 /// Messages every client gets at connection, built once.
 pub(crate) struct InitMessages {
     pub server_param: Vec<u8>,
+    pub server_param_monitor: Vec<u8>,
     pub player_param: Vec<u8>,
     /// `player_type` lines for v19 (v18 and v14-17 are built on demand).
     pub player_types_v19: Vec<Vec<u8>>,
@@ -29,9 +34,9 @@ pub(crate) struct Stadium {
     pub world: World,
     pub slots: Vec<Slot>,
     pub ports: ServerPorts,
-    player_port: Listener,
-    trainer_port: Listener,
-    olcoach_port: Listener,
+    pub(super) player_port: Listener,
+    pub(super) trainer_port: Listener,
+    pub(super) olcoach_port: Listener,
     pub init_msgs: InitMessages,
     pub recorder: Option<LogRecorder>,
     log_error: Option<std::io::Error>,
@@ -40,11 +45,33 @@ pub(crate) struct Stadium {
     /// Scratch buffers: a message being built, the NUL-terminated copy, a received datagram.
     pub msg: Vec<u8>,
     pub scratch: Vec<u8>,
-    recv_buf: Vec<u8>,
+    pub(super) recv_buf: Vec<u8>,
     replies: Replies,
     text_replies: Vec<Vec<u8>>,
     pub missed_cycles: u64,
     pub datagrams: u64,
+    rcl_pending: Vec<(u8, u32, u32, Sender, String)>,
+    /// Reused buffers of fullstate's players part (before v18, v18+).
+    pub fullstate_players: [Vec<u8>; 2],
+    /// Where the server's time went.
+    pub timing: super::CycleTiming,
+    pub trainer: Option<CoachConn>,
+    pub monitors: Vec<MonitorConn>,
+    pub olcoaches: [Option<CoachConn>; 2],
+    /// Says of this cycle, and those heard at the coming sense tick.
+    pub said: Vec<Said>,
+    pub to_hear: Vec<Said>,
+    pub coach_audio: CoachAudio,
+    pub coach_to_hear: CoachAudio,
+    /// The 55 flags and goals.
+    pub landmarks: Vec<Landmark>,
+    /// The sensors' own generator (what see drops, point noise, audio order),
+    /// apart from the world's so that the match does not depend on who looks.
+    pub sensor_rng: Rng,
+    /// Logical time of the asynchronous visual timer, in half milliseconds.
+    pub visual_clock: u64,
+    /// Auto mode: the step count when the players were in.
+    pub all_in_at: Option<u64>,
     /// Auto mode kicks off with fewer than the expected players after this.
     pub connect_deadline: std::time::Instant,
 }
@@ -89,6 +116,7 @@ impl Stadium {
         player.random_seed = config.seed as i64;
         let init_msgs = InitMessages {
             server_param: params::server_param_message(&world.profile.server, &proto, false),
+            server_param_monitor: params::server_param_message(&world.profile.server, &proto, true),
             player_param: params::player_param_message(&player),
             player_types_v19: world.player_types.iter().map(|t| params::player_type_message(t, 19, &obs, &proto)).collect(),
         };
@@ -107,6 +135,8 @@ impl Stadium {
             }
             None => None,
         };
+        let landmarks = see::landmarks(&world.profile.server);
+        let sensor_rng = Rng::new(config.seed).fork(0x7365_6e73_6f72);
         Ok(Stadium {
             slots: (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect(),
             config,
@@ -128,6 +158,20 @@ impl Stadium {
             text_replies: Vec::new(),
             missed_cycles: 0,
             datagrams: 0,
+            rcl_pending: Vec::new(),
+            fullstate_players: [Vec::with_capacity(4096), Vec::with_capacity(4096)],
+            timing: super::CycleTiming::default(),
+            landmarks,
+            trainer: None,
+            monitors: Vec::new(),
+            olcoaches: [None, None],
+            said: Vec::new(),
+            to_hear: Vec::new(),
+            coach_audio: CoachAudio::default(),
+            coach_to_hear: CoachAudio::default(),
+            sensor_rng,
+            visual_clock: 0,
+            all_in_at: None,
             connect_deadline: std::time::Instant::now() + std::time::Duration::from_millis(50) * proto_connect_wait,
         })
     }
@@ -143,15 +187,50 @@ impl Stadium {
         }
     }
 
-    fn log_text(&mut self, sender: Sender, text: &[u8]) {
+    /// Notes a client's message for the rcl. Messages wait until the next
+    /// step or referee call and are then written client by client (l1..r11,
+    /// trainer, coaches) rather than in arrival order, so that the same
+    /// inputs give the same log bytes however the datagrams interleaved.
+    pub(super) fn log_text(&mut self, sender: Sender, text: &[u8]) {
+        if self.recorder.is_none() {
+            return;
+        }
+        let key = match &sender {
+            Sender::Player { team, unum } => {
+                let side = usize::from(self.world.team_names[1] == *team && self.world.team_names[0] != *team);
+                (side * 11 + usize::from(*unum).saturating_sub(1)) as u8
+            }
+            Sender::Trainer => 22,
+            Sender::Coach { team } => 23 + u8::from(self.world.team_names[1] == *team),
+        };
         let (t, s) = (self.world.time, self.world.stoppage);
-        let text = String::from_utf8_lossy(text);
-        self.log(|r| r.on_command_text(t, s, &sender, &text));
+        self.rcl_pending.push((key, t, s, sender, String::from_utf8_lossy(text).into_owned()));
+    }
+
+    /// Writes the noted messages (see [`Stadium::log_text`]).
+    pub fn flush_rcl(&mut self) {
+        if self.rcl_pending.is_empty() {
+            return;
+        }
+        let mut pending = std::mem::take(&mut self.rcl_pending);
+        pending.sort_by_key(|e| e.0);
+        for (_, t, s, sender, text) in pending.drain(..) {
+            self.log(|r| r.on_command_text(t, s, &sender, &text));
+        }
+        self.rcl_pending = pending;
     }
 
     /// Auto mode: the players are in, or waited for long enough.
     pub fn players_in(&self) -> bool {
         self.connected() >= self.config.players_expected || std::time::Instant::now() >= self.connect_deadline
+    }
+
+    pub fn coach_conns(&self) -> impl Iterator<Item = &CoachConn> {
+        self.trainer.iter().chain(self.olcoaches.iter().flatten())
+    }
+
+    pub fn coach_conns_mut(&mut self) -> impl Iterator<Item = &mut CoachConn> {
+        self.trainer.iter_mut().chain(self.olcoaches.iter_mut().flatten())
     }
 
     /// Players connected now.
@@ -182,6 +261,15 @@ impl Stadium {
 
     /// Reads everything pending on every socket; returns the datagrams read.
     pub fn receive_all(&mut self) -> Result<usize, ServeError> {
+        let start = std::time::Instant::now();
+        let n = self.receive_all_untimed()?;
+        if n > 0 {
+            self.timing.receive += start.elapsed();
+        }
+        Ok(n)
+    }
+
+    fn receive_all_untimed(&mut self) -> Result<usize, ServeError> {
         let mut n = 0;
         for i in 0..22 {
             while let Some(sock) = self.slots[i].socket.as_ref() {
@@ -201,6 +289,8 @@ impl Stadium {
                 self.recv_buf = buf;
             }
         }
+        n += self.receive_coaches();
+        n += self.receive_monitors();
         loop {
             let mut buf = std::mem::take(&mut self.recv_buf);
             let got = self.player_port.recv(&mut buf).map_err(|source| ServeError::Io { what: "player port", source })?;
@@ -254,6 +344,12 @@ impl Stadium {
         }
         self.replies = replies;
         self.text_replies = text_replies;
+        if let Some(text) = self.slots[i].said.take() {
+            let speaker = self.slots[i].id;
+            let at = self.world.players[i].pos;
+            self.coach_hears_player(speaker, &text);
+            self.said.push(Said { speaker, at, text });
+        }
         if req.sense_body {
             super::body::sense_body(&mut self.msg, &self.world, &self.slots[i]);
             self.send_msg_to_player(i);
@@ -277,30 +373,12 @@ impl Stadium {
         let result = match init::parse_player_port(text) {
             Ok(PlayerPortHello::Init { team, version, goalie }) => self.init_player(&team, version, goalie, from, text),
             Ok(PlayerPortHello::Reconnect { team, unum }) => self.reconnect_player(&team, unum, from, text),
-            Ok(PlayerPortHello::Monitor { .. }) => Err(InitError::IllegalClientVersion),
+            Ok(PlayerPortHello::Monitor { version }) => self.init_monitor(version, from, text),
             Err(e) => Err(e),
         };
         if let Err(e) = result {
             self.player_port.send_to(e.reply().as_bytes(), from, &mut self.scratch);
         }
-    }
-
-    fn coach_port_datagram(&mut self, port: PortKind, datagram: &[u8], from: SocketAddr) {
-        let (text, _) = message_text(datagram);
-        let reply = match port {
-            PortKind::Trainer if !self.config.coach_mode => InitError::OfflineCoachWithoutCoachMode,
-            PortKind::Trainer => match init::parse_trainer_init(text) {
-                Some(Err(e)) => e,
-                _ => InitError::UnknownCommand,
-            },
-            PortKind::OnlineCoach => match init::parse_online_coach_init(text) {
-                Ok(hello) if !self.world.team_names.contains(&hello.team) => InitError::NoSuchTeam,
-                Ok(_) => InitError::UnknownCommand,
-                Err(e) => e,
-            },
-        };
-        let listener = if port == PortKind::Trainer { &self.trainer_port } else { &self.olcoach_port };
-        listener.send_to(reply.reply().as_bytes(), from, &mut self.scratch);
     }
 
     /// The side of `team`, claiming a free side for a new name.
@@ -424,6 +502,7 @@ impl Stadium {
 
     /// Closes the logs and reports.
     pub fn finish(mut self) -> Result<ServeReport, ServeError> {
+        self.flush_rcl();
         let dir = self.config.log_dir.clone().unwrap_or_default();
         if let Some(e) = self.log_error.take() {
             return Err(ServeError::Log { dir, source: e });
@@ -440,19 +519,20 @@ impl Stadium {
             finished: self.world.play_mode == PlayMode::TimeOver,
             missed_cycles: self.missed_cycles,
             datagrams: self.datagrams,
+            timing: self.timing,
             log,
         })
     }
 }
 
 impl InitMessages {
-    fn empty() -> Self {
-        InitMessages { server_param: Vec::new(), player_param: Vec::new(), player_types_v19: Vec::new() }
+    pub(super) fn empty() -> Self {
+        InitMessages { server_param: Vec::new(), server_param_monitor: Vec::new(), player_param: Vec::new(), player_types_v19: Vec::new() }
     }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum PortKind {
+pub(super) enum PortKind {
     Trainer,
     OnlineCoach,
 }

@@ -1,5 +1,12 @@
 //! goalmine serve over loopback UDP, spoken to by small raw clients.
 
-mod harness;
+mod bad_input;
+mod coach;
+mod determinism;
+mod fullstate;
+mod fuzz;
 mod handshake;
+mod monitor;
+mod harness;
+mod see;
 mod synch;
