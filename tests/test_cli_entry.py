@@ -1,10 +1,12 @@
 """The command line's entry points and its handling of errors that are not goalmine's."""
 
+import ast
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from typer.testing import CliRunner
 
 from goalmine.errors import DatasetError
 from goalmine.models import read_shots, resolve_features, synthetic_shots, write_shots
@@ -39,12 +41,33 @@ def test_only_shot_variables_can_be_features(tmp_path: Path) -> None:
                 resolve_features(leaky, shots)
 
 
-def test_the_command_line_loads_no_heavy_library_until_a_command_needs_it() -> None:
-    """`goalmine --help` and `goalmine version` must start at once: importing the CLI (and running
-    `version`) loads none of numpy, pandas, pyarrow, matplotlib, scipy or scikit-learn."""
-    heavy = ("numpy", "pandas", "pyarrow", "matplotlib", "scipy", "sklearn")
-    probe = ("import sys\nsys.argv = ['goalmine', 'version']\nfrom goalmine.cli import main\n"
+HEAVY = ("numpy", "pandas", "pyarrow", "matplotlib", "scipy", "sklearn")
+
+
+def _modules_loaded_by(argv: list[str], names: tuple[str, ...]) -> list[str]:
+    """Which of ``names`` are imported once the command line has run ``argv`` (in a fresh process)."""
+    probe = (f"import sys\nsys.argv = ['goalmine', *{argv!r}]\nfrom goalmine.cli import main\n"
              "try:\n    main()\nexcept SystemExit:\n    pass\n"
-             f"print(sorted(m for m in {heavy!r} if m in sys.modules))")
+             f"print(sorted(m for m in {names!r} if m in sys.modules))")
     run = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
-    assert run.stdout.strip().splitlines()[-1] == "[]", run.stdout
+    return list(ast.literal_eval(run.stdout.strip().splitlines()[-1]))
+
+
+def test_the_command_line_loads_no_heavy_library_until_a_command_needs_it(tmp_path: Path) -> None:
+    """`goalmine --help`, `goalmine version` and `goalmine log info` must start at once: none loads
+    numpy, pandas, pyarrow, matplotlib, scipy or scikit-learn."""
+    from goalmine import play
+
+    match = play.play_match("weak", "weak", 1, "v19", tmp_path, False, 40)
+    assert match.rcg is not None
+    for argv in (["--help"], ["version"], ["log", "--help"], ["log", "info", str(match.rcg)]):
+        assert _modules_loaded_by(argv, HEAVY) == [], argv
+
+
+def test_version_is_answered_without_typer_and_says_what_the_typer_command_says(runner: CliRunner) -> None:
+    assert _modules_loaded_by(["version"], ("typer", "rich")) == []
+    fast = subprocess.run([sys.executable, "-m", "goalmine.cli", "version"], capture_output=True, text=True, check=True)
+    from goalmine.cli import app
+
+    assert fast.stdout == runner.invoke(app, ["version"]).stdout
+    assert fast.stdout.startswith("goalmine ") and "build)" in fast.stdout

@@ -12,12 +12,15 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from os import PathLike
-from typing import Any
-
-import numpy as np
-import pandas as pd
+from typing import TYPE_CHECKING, Any
 
 from goalmine import _core
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# numpy and pandas are imported by the readers that build DataFrames, not at the top: `info`, and
+# with it `goalmine log info`, needs neither (BENCHMARKS.md, "Command-line start-up").
 
 __all__ = ["GameLog", "CommandLog", "read", "read_rcl", "info"]
 
@@ -79,6 +82,9 @@ class CommandLog:
 
 
 def _frames(columns: dict[str, tuple[str, bytes]]) -> pd.DataFrame:
+    import numpy as np
+    import pandas as pd
+
     data: dict[str, Any] = {}
     modes = np.asarray(PLAY_MODES, dtype=object)
     for name, (dtype, buf) in columns.items():
@@ -91,6 +97,8 @@ def _frames(columns: dict[str, tuple[str, bytes]]) -> pd.DataFrame:
 def read(path: str | PathLike[str], *, lenient: bool = False) -> GameLog:
     """Reads a game log. ``lenient`` skips malformed records with a warning
     instead of raising :class:`goalmine.errors.LogError`."""
+    import pandas as pd
+
     raw = _core.read_rcg(str(path), lenient)
     return GameLog(
         path=raw["path"],
@@ -111,6 +119,8 @@ def read(path: str | PathLike[str], *, lenient: bool = False) -> GameLog:
 
 def read_rcl(path: str | PathLike[str], *, lenient: bool = False) -> CommandLog:
     """Reads a command log (``T,S<TAB>...`` or old ``T<TAB>...`` stamps)."""
+    import pandas as pd
+
     raw = _core.read_rcl(str(path), lenient)
     return CommandLog(path=raw["path"], entries=pd.DataFrame(raw["columns"]), warnings=raw["warnings"])
 

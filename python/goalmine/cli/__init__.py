@@ -2,22 +2,56 @@
 
 :mod:`~goalmine.cli.app` holds the typer application, the consoles and the error boundary;
 :mod:`~goalmine.cli.progress` the one progress display. Each other module registers its commands:
-``data`` (extract, analyze, log info), ``models`` (train, evaluate, export-cpp), ``play`` (presets,
-match, tournament, experiment), ``compare`` (compare, view), ``reproduce`` and ``physics``
-(physics kick-noise and replay, bench goalie). Each command imports the modules it needs (numpy,
-pandas, pyarrow, matplotlib behind them) when it runs, so that every command starts at once.
+``play`` (presets, match, tournament, experiment), ``models`` (train, evaluate, export-cpp),
+``data`` (extract, analyze, log info), ``compare`` (compare, view), ``reproduce`` and ``physics``
+(physics kick-noise and replay, bench goalie).
+
+Start-up time is part of the interface (BENCHMARKS.md, "Command-line start-up"): this package
+imports nothing until :func:`main` knows what was asked. ``goalmine version`` is answered without
+typer or rich (the same line the typer command prints); every other command loads the typer app,
+and each command imports the modules it needs (numpy, pandas, pyarrow, matplotlib behind them)
+only when it runs.
 """
 
 from __future__ import annotations
 
-from goalmine.cli.app import app, main
+import sys
+from typing import Any
 
-# Each import registers its commands; `goalmine --help` lists them in this order (groups last).
-from goalmine.cli import play  # noqa: E402,F401,I001
-from goalmine.cli import models  # noqa: E402,F401
-from goalmine.cli import data  # noqa: E402,F401
-from goalmine.cli import compare  # noqa: E402,F401
-from goalmine.cli import reproduce  # noqa: E402,F401
-from goalmine.cli import physics  # noqa: E402,F401
+__all__ = ["app", "load", "main", "version_line"]
 
-__all__ = ["app", "main"]
+
+def version_line() -> str:
+    """What ``goalmine version`` prints."""
+    from goalmine import _core
+
+    return f"goalmine {_core.__version__} ({_core.build_profile()} build)"
+
+
+def load() -> Any:
+    """The typer app with every command registered (``goalmine --help`` lists them in this order)."""
+    # Each import registers its commands, in this order.
+    from goalmine.cli import play, models, data, compare, reproduce, physics  # noqa: F401,I001
+    from goalmine.cli.app import app
+
+    # Importing the submodule `goalmine.cli.app` bound the package's name `app` to it; the name
+    # means the typer app, as `from goalmine.cli import app` promises.
+    globals()["app"] = app
+    return app
+
+
+def main() -> None:
+    """Entry point of the ``goalmine`` console script."""
+    if sys.argv[1:] == ["version"]:
+        print(version_line())
+        return
+    from goalmine.cli.app import main as run_app
+
+    load()
+    run_app()
+
+
+def __getattr__(name: str) -> Any:
+    if name == "app":  # `from goalmine.cli import app` (tests, typer's CliRunner)
+        return load()
+    raise AttributeError(f"module 'goalmine.cli' has no attribute {name!r}")

@@ -63,7 +63,9 @@ def workers_or_default(workers: int | None) -> int:
 @app.command()
 def version() -> None:
     """Print goalmine's version and how the Rust core was built."""
-    out.print(f"goalmine {_core.__version__} ({_core.build_profile()} build)", highlight=False)
+    from goalmine.cli import version_line
+
+    out.print(version_line(), highlight=False)
 
 
 def main() -> None:
