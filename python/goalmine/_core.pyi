@@ -6,7 +6,7 @@ from typing import Any, Literal, TypedDict
 __all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
-           "play_experiment", "shot_views", "score_features"]
+           "play_experiment", "paired_schedule", "kok_variables", "shot_views", "score_features"]
 
 __version__: str
 DEFAULT_MIN_GOAL_LINE_SPEED: float
@@ -203,6 +203,15 @@ def play_experiment(
     cycles: int | None = None,
     log_dir: str | None = None,
 ) -> list[_ExperimentRowDict]: ...
+def paired_schedule(n_matches: int, base_seed: int) -> list[tuple[int, int, str]] | None: ...
+def kok_variables(
+    ball_x: list[float],
+    ball_y: list[float],
+    goalie_x: list[float],
+    goalie_y: list[float],
+    target_y: list[float],
+    goal_x: float,
+) -> tuple[list[float], list[float]]: ...
 class _TargetViewDict(TypedDict):
     x: float
     y: float

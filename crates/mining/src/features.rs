@@ -231,9 +231,17 @@ fn target_y(s: &Scene) -> f64 {
 
 fn angle_ball_goalie_target(s: &Scene) -> f64 {
     match &s.goalie {
-        Some(g) if s.has_target() => angle_between(g.pos - s.ball, s.target() - s.ball),
+        Some(g) if s.has_target() => kok_variables(s.ball, g.pos, s.target()).0,
         _ => f64::NAN,
     }
+}
+
+/// Kok et al.'s two variables of a shot from `ball` at `target` past a goalie at `goalie`:
+/// `angle_ball_goalie_target` (degrees, 0..180: the angle at the ball between the lines to the
+/// goalie and to the target; NaN when the goalie or the target is on the ball) and
+/// `dist_ball_goalie` (m). The extractor's and the Kok policy's variables are these.
+pub fn kok_variables(ball: Vec2, goalie: Vec2, target: Vec2) -> (f64, f64) {
+    (angle_between(goalie - ball, target - ball), goalie.dist(ball))
 }
 
 fn time(s: &Scene) -> f64 {
@@ -263,7 +271,7 @@ fn dist_ball_goal_centre(s: &Scene) -> f64 {
 }
 
 fn dist_ball_goalie(s: &Scene) -> f64 {
-    s.goalie.as_ref().map_or(f64::NAN, |g| g.pos.dist(s.ball))
+    s.goalie.as_ref().map_or(f64::NAN, |g| kok_variables(s.ball, g.pos, s.target()).1)
 }
 
 fn goalie_dist_to_shot_line(s: &Scene) -> f64 {

@@ -25,7 +25,7 @@ mod table;
 pub use context::{normal_cdf, SigmaModel, ShotContext};
 pub use detector::{DetectorOptions, Detections, ShotDetector, DEFAULT_MIN_GOAL_LINE_SPEED};
 pub use features::{
-    shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
+    kok_variables, shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
     PAPER_FEATURE_NAMES,
 };
 pub use record::{Outcome, ShotRecord, Touch, TouchKind};

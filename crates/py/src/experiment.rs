@@ -4,7 +4,10 @@
 
 use crate::error::Error;
 use goalmine_core::Side;
-use goalmine_play::{play_experiment as run_experiment, ExperimentConfig, ExperimentRow, LogOptions, MatchConfig, ScheduledMatch};
+use goalmine_play::{
+    paired_schedule as schedule_pairs, play_experiment as run_experiment, ExperimentConfig, ExperimentRow, LogOptions, MatchConfig,
+    ScheduledMatch,
+};
 use goalmine_team::{PolicyError, PolicySource};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -93,4 +96,12 @@ pub fn play_experiment<'py>(
         list.append(row_dict(py, r)?)?;
     }
     Ok(list)
+}
+
+/// goalmine-play's paired schedule: [(pair, seed, a_side "l"|"r")] for `n_matches` matches,
+/// each seed pair played twice with the sides swapped; None when `n_matches` is odd or zero
+/// or `base_seed` >= 2^31.
+#[pyfunction]
+pub fn paired_schedule(n_matches: usize, base_seed: u64) -> Option<Vec<(u32, u64, String)>> {
+    schedule_pairs(n_matches, base_seed).map(|s| s.into_iter().map(|m| (m.pair, m.seed, m.a_side.letter().to_string())).collect())
 }

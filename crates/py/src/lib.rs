@@ -11,6 +11,7 @@ mod conversion;
 mod detach;
 mod error;
 mod experiment;
+mod features;
 mod frames;
 mod logs;
 mod play;
@@ -141,6 +142,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mining::paper_feature_names, m)?)?;
     m.add_function(wrap_pyfunction!(mining::feature_table, m)?)?;
     m.add_function(wrap_pyfunction!(experiment::play_experiment, m)?)?;
+    m.add_function(wrap_pyfunction!(experiment::paired_schedule, m)?)?;
+    m.add_function(wrap_pyfunction!(features::kok_variables, m)?)?;
     m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
     m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
     Ok(())

@@ -29,6 +29,15 @@ fn features(f: &Frame, shooter: PlayerId, vel: Vec2, profile: &Profile) -> Featu
 }
 
 #[test]
+fn kok_variables_of_a_3_4_5_triangle() {
+    // Goalie at (3, 4) from the ball, target at (5, 0): 5 m away, at acos(15 / 25) = 53.13 degrees.
+    let (angle, dist) = kok_variables(Vec2::new(10.0, 2.0), Vec2::new(13.0, 6.0), Vec2::new(15.0, 2.0));
+    assert!((dist - 5.0).abs() < 1e-12, "{dist}");
+    assert!((angle - math::acos(0.6).to_degrees()).abs() < 1e-9, "{angle}");
+    assert!(kok_variables(Vec2::new(0.0, 0.0), Vec2::new(f64::NAN, 0.0), Vec2::new(52.5, 0.0)).0.is_nan());
+}
+
+#[test]
 fn names_are_unique_snake_case_and_paper_count_is_24() {
     assert_eq!(FEATURE_NAMES.len(), N_FEATURES);
     assert_eq!(PAPER_FEATURE_NAMES.len(), 24);
