@@ -12,8 +12,9 @@ import argparse
 import json
 import time
 
-from goalmine.models import PaperMLP, match_keys, synthetic_shots
-from goalmine.models._synthetic import FEATURES
+from goalmine.models import PaperMLP, match_keys
+from goalmine.testing import synthetic_shots
+from goalmine.testing.synthetic import FEATURES
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()

@@ -6,7 +6,7 @@ Run after a change to the model file format or the estimators:
 
 from pathlib import Path
 
-from goalmine.models._fixtures import write_fixtures
+from goalmine.testing.model_fixtures import write_fixtures
 
 if __name__ == "__main__":
     out = Path(__file__).resolve().parent.parent / "crates" / "model" / "tests" / "fixtures"

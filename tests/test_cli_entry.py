@@ -9,7 +9,8 @@ import pytest
 from typer.testing import CliRunner
 
 from goalmine.errors import DatasetError
-from goalmine.models import read_shots, resolve_features, synthetic_shots, write_shots
+from goalmine.models import read_shots, resolve_features
+from goalmine.testing import synthetic_shots, write_shots
 
 
 def test_every_command_is_reachable_through_python_dash_m() -> None:

@@ -12,7 +12,7 @@ import pytest
 from typer.testing import CliRunner
 
 from goalmine.cli import app
-from goalmine.models._fixtures import CASES, read_vectors
+from goalmine.testing.model_fixtures import CASES, read_vectors
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURES = ROOT / "crates" / "model" / "tests" / "fixtures"

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import goalmine.models as gm
+from goalmine import testing
 from goalmine.errors import DatasetError, ParamError
 from goalmine.models._data import ShotData
 from goalmine.models._evaluate import KOK_PRODUCT_SUFFIX, evaluate, kok_goal_probability, select_best
@@ -17,9 +18,9 @@ from goalmine.models._train import TEST_FRACTION
 
 
 def shot_data(n: int = 2400, n_matches: int = 40, seed: int = 7) -> ShotData:
-    df = gm.synthetic_shots(n, seed=seed, n_matches=n_matches)
-    feats = gm._synthetic.FEATURES
-    return ShotData(frame=df, features=list(feats), paper_features=list(gm._synthetic.PAPER_FEATURES),
+    df = testing.synthetic_shots(n, seed=seed, n_matches=n_matches)
+    feats = testing.FEATURES
+    return ShotData(frame=df, features=list(feats), paper_features=list(testing.PAPER_FEATURES),
                     path="synthetic")
 
 

@@ -475,8 +475,9 @@ def test_paired_seeds_schedule() -> None:
     assert len(set(seeds)) == 50 and all(0 <= s < 2**63 for s in seeds)
     assert ex.paired_seeds(100, 7) == schedule
     assert not set(seeds) & {seed for _, seed, _ in ex.paired_seeds(100, 8)}
-    # SplitMix64's published first output for state 0
-    assert ex._splitmix64(0) == 0xE220A8397B1DCDAF
+    # Pair 0 of base seed 0 has seed splitmix64(0) (SplitMix64's published first output for state 0,
+    # 0xE220A8397B1DCDAF) without its top bit.
+    assert ex.paired_seeds(2, 0)[0][1] == 0xE220A8397B1DCDAF & (2**63 - 1)
     for bad in (0, 3, -2):
         with pytest.raises(ParamError, match="even"):
             ex.paired_seeds(bad, 1)

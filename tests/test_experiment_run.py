@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 from goalmine import experiment
 from goalmine.cli import app
 from goalmine.errors import ParamError
-from goalmine.experiment_run import ROW_COLUMNS, policy_label, run_experiment
+from goalmine.experiment import ROW_COLUMNS, policy_label, run_experiment
 
 FIXTURES = Path(__file__).resolve().parents[1] / "crates" / "model" / "tests" / "fixtures"
 

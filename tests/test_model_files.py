@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 import goalmine.models as gm
-from goalmine.models._fixtures import CASES, read_vectors
-from goalmine.models._fixtures import make_case as _make_case
+from goalmine import testing
+from goalmine.testing.model_fixtures import CASES, read_vectors
+from goalmine.testing.model_fixtures import make_case as _make_case
 
 make_case = functools.lru_cache(maxsize=None)(_make_case)  # each case is trained once per session
 
@@ -26,7 +27,7 @@ INPUT_ATOL = 1e-12
 @pytest.fixture(scope="module")
 def shots_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("shots") / "shots.parquet"
-    gm.write_shots(gm.synthetic_shots(1200, seed=4, n_matches=24), path)
+    testing.write_shots(testing.synthetic_shots(1200, seed=4, n_matches=24), path)
     return path
 
 
@@ -160,7 +161,7 @@ def test_read_shots_and_feature_sets(shots_file: Path) -> None:
 
 def test_stored_selection_wins(tmp_path: Path) -> None:
     p = tmp_path / "s.parquet"
-    gm.write_shots(gm.synthetic_shots(50, seed=1, n_matches=3), p, selected=["ball_x", "kick_speed"])
+    testing.write_shots(testing.synthetic_shots(50, seed=1, n_matches=3), p, selected=["ball_x", "kick_speed"])
     assert gm.resolve_features("selected", gm.read_shots(p)) == ["ball_x", "kick_speed"]
 
 
@@ -168,7 +169,7 @@ def test_contract_errors(tmp_path: Path) -> None:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    df = gm.synthetic_shots(20, seed=1, n_matches=2)
+    df = testing.synthetic_shots(20, seed=1, n_matches=2)
     table = pa.Table.from_pandas(df, preserve_index=False)
     p = tmp_path / "v2.parquet"
     pq.write_table(table.replace_schema_metadata({b"goalmine.schema_version": b"2"}), p)
@@ -179,7 +180,7 @@ def test_contract_errors(tmp_path: Path) -> None:
     with pytest.raises(gm.DatasetError, match="'goalmine.features' is missing"):
         gm.read_shots(p2)
     p3 = tmp_path / "lack.parquet"
-    gm.write_shots(df.drop(columns=["kick_speed"]), p3)
+    testing.write_shots(df.drop(columns=["kick_speed"]), p3)
     with pytest.raises(gm.DatasetError, match="columns missing: kick_speed"):
         gm.read_shots(p3)
     with pytest.raises(gm.DatasetError, match="no such shot file"):
@@ -200,7 +201,7 @@ def test_kok_features_by_hand() -> None:
 
 
 def test_holdout_by_match() -> None:
-    df = gm.synthetic_shots(2000, seed=2, n_matches=40)
+    df = testing.synthetic_shots(2000, seed=2, n_matches=40)
     mask = gm.holdout_mask(df, seed=5)
     keys = gm.match_keys(df)
     assert not set(keys[mask]) & set(keys[~mask])

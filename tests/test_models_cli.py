@@ -9,6 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 import goalmine.models as gm
+from goalmine import testing
 from goalmine.cli import app
 
 
@@ -16,7 +17,7 @@ from goalmine.cli import app
 def trained(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, Path]]:
     d = tmp_path_factory.mktemp("cli")
     data = d / "shots.parquet"
-    gm.write_shots(gm.synthetic_shots(2400, seed=7, n_matches=40), data)
+    testing.write_shots(testing.synthetic_shots(2400, seed=7, n_matches=40), data)
     runner = CliRunner()
     models = {}
     for name, extra in (("paper-mlp", []), ("kok-lda", []), ("logreg", ["--features", "all"]),
@@ -93,11 +94,11 @@ def test_train_errors(tmp_path: Path, runner: CliRunner, trained: tuple[Path, di
 
 
 def test_kok_lda_computes_its_variables_when_the_file_lacks_them(tmp_path: Path, runner: CliRunner) -> None:
-    df = gm.synthetic_shots(800, seed=9, n_matches=16)
+    df = testing.synthetic_shots(800, seed=9, n_matches=16)
     data = tmp_path / "lean.parquet"
-    feats = [f for f in gm._synthetic.FEATURES if f not in gm.KOK_FEATURES]
-    gm.write_shots(df.drop(columns=list(gm.KOK_FEATURES)), data, features=feats,
-                   paper_features=[f for f in gm._synthetic.PAPER_FEATURES if f not in gm.KOK_FEATURES])
+    feats = [f for f in testing.FEATURES if f not in gm.KOK_FEATURES]
+    testing.write_shots(df.drop(columns=list(gm.KOK_FEATURES)), data, features=feats,
+                        paper_features=[f for f in testing.PAPER_FEATURES if f not in gm.KOK_FEATURES])
     model = tmp_path / "lda.json"
     r = runner.invoke(app, ["train", str(data), "--model", "kok-lda", "-o", str(model)])
     assert r.exit_code == 0, r.output

@@ -13,6 +13,7 @@ import pytest
 from typer.testing import CliRunner
 
 from goalmine import data, logs, play, reproduce
+from goalmine.detection import detection_quality
 from goalmine.cli import app
 
 SHORT = "2000"
@@ -128,15 +129,15 @@ def test_intent_fates_from_flags_and_play_modes() -> None:
 def test_detection_quality_explains_a_miss_by_the_goal_line_speed() -> None:
     live, shots = _hand_built()
     # Without A's shot: A (0.25 m/cycle at the line) was dropped by the detector's goal-line speed test.
-    q = play.detection_quality(live, shots.iloc[1:], min_goal_line_speed=0.5)
+    q = detection_quality(live, shots.iloc[1:], min_goal_line_speed=0.5)
     assert q.missed["ball slower than 0.5 m/cycle at the goal line (min_goal_line_speed)"] == 1
-    q = play.detection_quality(live, shots.iloc[1:], min_goal_line_speed=0.0)
+    q = detection_quality(live, shots.iloc[1:], min_goal_line_speed=0.0)
     assert "no record, path within the posts + 2 m" in q.missed
 
 
 def test_detection_quality_on_a_hand_built_match() -> None:
     live, shots = _hand_built()
-    q = play.detection_quality(live, shots)
+    q = detection_quality(live, shots)
     assert (q.intents, q.outcome_intents, q.detected, q.matched) == (5, 3, 3, 2)
     assert q.precision == pytest.approx(2 / 3)
     assert q.recall == pytest.approx(2 / 3)           # C was missed ...
@@ -158,7 +159,7 @@ def test_detection_quality_in_engine_matches() -> None:
     """On real engine matches: the detector's target_y is the kicked ball's path, and every outcome
     intent heading within the posts + 2 m is found."""
     live = play.play_tournament_shots(["mid", "strong"], rounds=1, seed=2, workers=2)
-    q = play.detection_quality(live.live, live.shots, live.blocked)
+    q = detection_quality(live.live, live.shots, live.blocked)
     assert q.intents > 10 and q.detected > 5
     assert q.path_error_max < 1e-9
     assert q.recall_goal_directed >= 0.95
@@ -208,13 +209,11 @@ def test_reproduce_defaults_are_sized_for_the_paper() -> None:
 
 
 def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The experiment step against a stand-in for goalmine.experiment_run.run_experiment (its API:
-    run_experiment(a, b, *, team, matches, profile, workers, seed, progress) -> rows for
-    experiment.write_results): the policies named as that API names them, Table 2 in the report."""
-    import sys
-    import types
-
+    """The experiment step calls goalmine.experiment.run.run_experiment(a, b, *, team, matches,
+    profile, workers, seed, progress) (here a stand-in that plays no match) with the policies
+    named as that API names them, and puts Table 2 in the report."""
     from goalmine import experiment
+    from goalmine.experiment import run as runner
 
     calls: list[dict[str, Any]] = []
 
@@ -229,9 +228,7 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
                 progress(k + 1, matches)
         return pd.DataFrame(rows)
 
-    fake = types.ModuleType("goalmine.experiment_run")
-    fake.run_experiment = run_experiment  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "goalmine.experiment_run", fake)
+    monkeypatch.setattr(runner, "run_experiment", run_experiment)
     # A novice side in the tiny tournament: its goalie concedes enough goals for every model to train.
     config = reproduce.tiny_config(teams=("novice", "strong"), run_experiments=True, experiment_matches=4, seed=3)
     res = reproduce.run(config, tmp_path / "r")
@@ -259,7 +256,7 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
 
 
 def test_experiment_replay_is_the_experiments_first_match(tmp_path: Path) -> None:
-    from goalmine.experiment_run import run_experiment
+    from goalmine.experiment import run_experiment
 
     mlp = Path(__file__).resolve().parents[1] / "crates" / "model" / "tests" / "fixtures" / "mlp.model.json"
     cfg = reproduce.tiny_config(seed=5)

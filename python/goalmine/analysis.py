@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from goalmine._format import fmt
 from goalmine import metrics
 from goalmine.data import feature_names, paper_feature_names
 from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS, selection_rule
@@ -174,12 +175,10 @@ def _roc_figures(df: pd.DataFrame, table: pd.DataFrame, out_dir: Path, per_plot:
     return paths
 
 
-def _fmt(v: object) -> str:
+def _cell(v: object) -> str:
     if isinstance(v, (bool, np.bool_)):
         return "yes" if v else "no"
-    if isinstance(v, (float, np.floating)):
-        return "" if np.isnan(v) else f"{v:.4g}"
-    return str(v)
+    return fmt(v, ".4g", missing="")
 
 
 _COLUMNS = ["variable", "paper", "n", "missing_pct", "mean", "std", "median", "p1", "p99", "auc", "auc_lo", "auc_hi",
@@ -220,13 +219,13 @@ def analyze(df: pd.DataFrame, out_dir: str | Path, *, min_auc_distance: float = 
         head += [f"Caution: with {min(goals, shots - goals)} shots in the smaller class, AUCs and their CIs are rough.", ""]
     md_rows = ["| " + " | ".join(_COLUMNS) + " |", "|" + "---|" * len(_COLUMNS)]
     for _, r in table.iterrows():
-        md_rows.append("| " + " | ".join(_fmt(r[c]) for c in _COLUMNS) + " |")
+        md_rows.append("| " + " | ".join(_cell(r[c]) for c in _COLUMNS) + " |")
     figs_md = [f"![ROC curves {i + 1}]({p.name})" for i, p in enumerate(figures)]
     (out / "summary.md").write_text("\n".join(head + md_rows + [""] + figs_md) + "\n")
     cells = "".join(f"<th>{html.escape(c)}</th>" for c in _COLUMNS)
     body = "".join(
         "<tr" + ("" if r["selected"] else ' class="dropped"') + ">"
-        + "".join(f"<td>{html.escape(_fmt(r[c]))}</td>" for c in _COLUMNS) + "</tr>"
+        + "".join(f"<td>{html.escape(_cell(r[c]))}</td>" for c in _COLUMNS) + "</tr>"
         for _, r in table.iterrows())
     imgs = "".join(f'<img src="{html.escape(p.name)}" alt="ROC curves {i + 1}">' for i, p in enumerate(figures))
     paras = "".join(f"<p>{html.escape(line)}</p>" for line in head[2:] if line)

@@ -31,7 +31,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine import _core, _significance, data, logs, metrics
+from goalmine import _core, data, logs, metrics
+from goalmine.experiment.intervals import wilson_interval as wilson
 from goalmine.analysis import open_play, univariate
 from goalmine.errors import ParamError
 
@@ -60,7 +61,7 @@ RESTARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
 
 def wilson_interval(goals: int, n: int, level: float = 0.95) -> tuple[float, float]:
     """The Wilson score interval of a goal rate (the experiments' one); (nan, nan) for no shots."""
-    ci = _significance.wilson_interval(goals, n, level)
+    ci = wilson(goals, n, level)
     return (math.nan, math.nan) if ci is None else (ci.low, ci.high)
 
 

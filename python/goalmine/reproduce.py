@@ -13,7 +13,7 @@ c. ``models/``: the paper's MLP (on the variables the analysis kept), Kok et al.
 d. ``evaluation/``: every model on one independent test set (a quarter of the matches);
 e. ``experiment1/``: the paper's policy with the MLP against Kok's LDA policy (the paper's
    Table 2), and ``experiment2/``: the paper's policy with the best learner (by log loss
-   on a validation split of the training matches) against the paper's MLP (:mod:`goalmine.experiment_run`);
+   on a validation split of the training matches) against the paper's MLP (:mod:`goalmine.experiment.run`);
 f. ``replays/``: browser replays (:mod:`goalmine.view`) of the tournament shots the paper's MLP
    scores best and worst, and ``experimentN/replay.html`` of each experiment's first match, each
    match played again with its seed and a log (the same match);
@@ -41,6 +41,8 @@ import numpy as np
 import pandas as pd
 
 from goalmine import data, play, report
+from goalmine._format import fmt, jsonable
+from goalmine.detection import DetectionQuality, detection_quality
 from goalmine.analysis import open_play as open_play_shots
 from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS, selection_rule
 
@@ -112,7 +114,7 @@ class ReproduceResult:
     shots: int
     matches: int
     goal_rate: float
-    detection: play.DetectionQuality
+    detection: DetectionQuality
     selected: list[str]
     evaluation: list[dict[str, Any]]
     best_learner: str
@@ -193,11 +195,11 @@ def _best_learner(shots_path: Path, cfg: ReproduceConfig) -> tuple[str, dict[str
 def _experiment(name: str, a: str, b: str, a_name: str, b_name: str, cfg: ReproduceConfig, out: Path,
                 progress: StepProgress) -> dict[str, Any]:
     from goalmine import experiment
-    from goalmine.experiment_run import run_experiment
+    from goalmine.experiment import run as runner
 
     advance = progress(f"(e) {name}: {a_name} vs {b_name}, {cfg.experiment_matches} matches", cfg.experiment_matches)
-    rows = run_experiment(a, b, team=cfg.experiment_team, matches=cfg.experiment_matches, profile=cfg.profile,
-                          workers=cfg.workers, seed=cfg.seed, progress=lambda done, _total: advance(done))
+    rows = runner.run_experiment(a, b, team=cfg.experiment_team, matches=cfg.experiment_matches, profile=cfg.profile,
+                                 workers=cfg.workers, seed=cfg.seed, progress=lambda done, _total: advance(done))
     seeds = {"base_seed": cfg.seed, "team": cfg.experiment_team, "profile": cfg.profile, "a": a, "b": b}
     results = experiment.write_results(rows, out, a_name, b_name, seeds)
     table = experiment.table2(rows, a_name, b_name)
@@ -286,7 +288,7 @@ def _kok_sweep_section(res: ReproduceResult) -> str:
     cfg = res.config
     rows = [[f"{r['threshold']:g}", r["kok_kicks_per_match"], r["kok_goals_per_match"], r["kok_effectiveness"],
              r["paper_kicks_per_match"], r["paper_goals_per_match"], r["paper_effectiveness"],
-             _fmt(r["goals_p_value"], ".3g"), f"<a href='{r['dir']}/table.md'>{r['dir']}</a>"] for r in res.kok_sweep]
+             fmt(r["goals_p_value"], ".3g"), f"<a href='{r['dir']}/table.md'>{r['dir']}</a>"] for r in res.kok_sweep]
     head = ["Kok threshold", "Kok kicks/match", "Kok goals/match", "Kok effectiveness", "paper kicks/match",
             "paper goals/match", "paper effectiveness", "goals p (Wilcoxon, pairs)", "table"]
     return report.section(
@@ -296,7 +298,7 @@ def _kok_sweep_section(res: ReproduceResult) -> str:
         f"is ours. The paper's LDA team took 2.6 kicks per match at 21 % effectiveness. Command: <code>goalmine "
         f"experiment --a paper:MLP --b 'kok:LDA?threshold=T' --team {report.esc(cfg.experiment_team)} --matches "
         f"{cfg.experiment_matches} --seed {cfg.seed}</code>.</p>",
-        report.html_table(head, [[_fmt(v) if not isinstance(v, str) else v for v in r] for r in rows]))
+        report.html_table(head, [[fmt(v) if not isinstance(v, str) else v for v in r] for r in rows]))
 
 
 # -- the report ---------------------------------------------------------------------------------
@@ -308,33 +310,23 @@ def _version() -> str:
     return f"{_core.__version__} ({_core.build_profile()} build)"
 
 
-def _fmt(v: Any, spec: str = ".3f") -> str:
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return "–"
-    if isinstance(v, (int, np.integer)) and not isinstance(v, bool):
-        return str(v)
-    if isinstance(v, (float, np.floating)):
-        return format(float(v), spec)
-    return str(v)
-
-
 def _table(columns: list[str], rows: list[list[Any]]) -> str:
-    return report.html_table(columns, [[_fmt(v) if not isinstance(v, str) else v for v in r] for r in rows])
+    return report.html_table(columns, [[fmt(v) if not isinstance(v, str) else v for v in r] for r in rows])
 
 
-def _detection_section(q: play.DetectionQuality) -> str:
+def _detection_section(q: DetectionQuality) -> str:
     rows = [
-        ["precision: detected shots that were intended shots", _fmt(q.precision), f"{q.matched}/{q.detected}"],
-        ["recall over intents whose ball reached goal / catch / goal line untouched", _fmt(q.recall),
+        ["precision: detected shots that were intended shots", fmt(q.precision), f"{q.matched}/{q.detected}"],
+        ["recall over intents whose ball reached goal / catch / goal line untouched", fmt(q.recall),
          f"{q.outcome_intents} intents"],
         ["... of those whose path at the kick crossed the goal line within the posts + 2 m",
-         _fmt(q.recall_goal_directed), "the paper's rule"],
-        *[[f"precision among the detected shots with outcome {k}", _fmt(v), ""]
+         fmt(q.recall_goal_directed), "the paper's rule"],
+        *[[f"precision among the detected shots with outcome {k}", fmt(v), ""]
           for k, v in q.precision_by_outcome.items()],
-        ["raw recall over every intent", _fmt(q.raw_recall), f"{q.intents} intents"],
-        ["outcome agreement (goal / caught / out) on matched shots", _fmt(q.outcome_agreement), ""],
-        ["|target_y - intended y| mean (m)", _fmt(q.target_error_mean, ".2f"), "kick noise"],
-        ["|target_y - intended y| p95 (m)", _fmt(q.target_error_p95, ".2f"), "kick noise"],
+        ["raw recall over every intent", fmt(q.raw_recall), f"{q.intents} intents"],
+        ["outcome agreement (goal / caught / out) on matched shots", fmt(q.outcome_agreement), ""],
+        ["|target_y - intended y| mean (m)", fmt(q.target_error_mean, ".2f"), "kick noise"],
+        ["|target_y - intended y| p95 (m)", fmt(q.target_error_p95, ".2f"), "kick noise"],
         ["max |target_y - kicked ball's straight path| (m)", f"{q.path_error_max:.1e}", "the detector's geometry"],
     ]
     fates = _table(["fate of the intent's ball (engine flags and play modes)", "intents"],
@@ -369,7 +361,7 @@ def _table2_html(exp: dict[str, Any], paper: Any) -> str:
     def pm(side: Any, mean: str, std: str) -> str:
         m, s = side[mean] if isinstance(side, dict) else getattr(side, mean), \
             side[std] if isinstance(side, dict) else getattr(side, std)
-        return f"{_fmt(m, '.2f')} ± {_fmt(s, '.3f')}"
+        return f"{fmt(m, '.2f')} ± {fmt(s, '.3f')}"
 
     def get(side: Any, k: str) -> Any:
         return side[k] if isinstance(side, dict) else getattr(side, k)
@@ -377,9 +369,9 @@ def _table2_html(exp: dict[str, Any], paper: Any) -> str:
     rows: list[list[Any]] = []
     for label, key in (("Kicks to goal", "kicks"), ("Goals", "goals"), ("Effectiveness", "effectiveness"),
                        ("Wins", "wins"), ("Losses", "losses"), ("Draws", "draws")):
-        row = [label, _fmt(get(a, key)), _fmt(get(b, key))]
+        row = [label, fmt(get(a, key)), fmt(get(b, key))]
         if paper is not None:
-            row += [_fmt(get(paper.a, key)), _fmt(get(paper.b, key))]
+            row += [fmt(get(paper.a, key)), fmt(get(paper.b, key))]
         rows.append(row)
     for label, mean, std in (("Kicks per match", "kicks_mean", "kicks_std"),
                              ("Goals per match", "goals_mean", "goals_std")):
@@ -426,7 +418,7 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
         f"<p>{res.matches} matches ({len(cfg.teams)} presets, round robin, {cfg.rounds} round(s) each side; "
         f"{'normal time ' + str(cfg.cycles) + ' cycles' if cfg.cycles else 'full matches'}): {res.shots} shots "
         f"({res.shots / max(res.matches, 1):.1f} per match), {int(shots.goal.sum())} goals, goal rate "
-        f"{_fmt(res.goal_rate)}; {len(open_play)} open-play shots; {len(live.blocked)} goal-directed kicks blocked "
+        f"{fmt(res.goal_rate)}; {len(open_play)} open-play shots; {len(live.blocked)} goal-directed kicks blocked "
         f"or interrupted. The paper mined about {PAPER['kicks']} kicks from RoboCup tournament logs.</p>"
         f"<p>Files: <a href='tournament/shots.parquet'>tournament/shots.parquet</a> (schema 1; blocked kicks "
         f"beside it), <a href='tournament/matches.parquet'>tournament/matches.parquet</a>. Command: "
@@ -435,7 +427,7 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
         _table(["team (shooting side)", "shots", "goals", "goal rate"], per_team)))
     parts.append(_detection_section(res.detection))
     kept = analysis_table[["variable", "paper", "missing_pct", "auc", "auc_lo", "auc_hi", "direction", "selected"]]
-    rows = [[r.variable, "yes" if r.paper else "", r.missing_pct, r.auc, f"{_fmt(r.auc_lo)}-{_fmt(r.auc_hi)}",
+    rows = [[r.variable, "yes" if r.paper else "", r.missing_pct, r.auc, f"{fmt(r.auc_lo)}-{fmt(r.auc_hi)}",
              r.direction, "yes" if r.selected else "no"] for r in kept.sort_values("auc", ascending=False).itertuples()]
     figs = sorted((out / "analysis").glob("roc_*.png"))
     n_paper = int(kept["paper"].sum())
@@ -452,8 +444,8 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
     ev_rows = []
     for r in res.evaluation:
         is_mlp = r["model"] == "paper-mlp" and not r["name"].endswith("[uncalibrated]")
-        ev_rows.append([r.get("label", r["name"]), r["auc"], f"{_fmt(r['auc_ci'][0])}-{_fmt(r['auc_ci'][1])}",
-                        _fmt(PAPER["auc"]) if is_mlp else "", r["ks2"], _fmt(PAPER["ks2"]) if is_mlp else "",
+        ev_rows.append([r.get("label", r["name"]), r["auc"], f"{fmt(r['auc_ci'][0])}-{fmt(r['auc_ci'][1])}",
+                        fmt(PAPER["auc"]) if is_mlp else "", r["ks2"], fmt(PAPER["ks2"]) if is_mlp else "",
                         r["brier"], r["log_loss"], r["ece"]])
     parts.append(report.section(
         "(c, d) Models on one independent test set (the paper's Fig. 2 and 3)",
@@ -479,7 +471,7 @@ def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.D
                 continue
             results = exp["results"]
             tests = results.get("tests", {})
-            test_rows = [[k, _fmt(v.get("statistic")), _fmt(v.get("p_value"), ".4g"), str(v.get("reading", ""))]
+            test_rows = [[k, fmt(v.get("statistic")), fmt(v.get("p_value"), ".4g"), str(v.get("reading", ""))]
                          for k, v in tests.items()]
             parts.append(report.section(
                 title,
@@ -523,7 +515,7 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
 
     t0 = time.perf_counter()
     advance = prog("shot detector vs intents", None)
-    quality = play.detection_quality(live.live, live.shots, live.blocked)
+    quality = detection_quality(live.live, live.shots, live.blocked)
     quality.pairs.to_parquet(out / "tournament" / "intents.parquet", index=False)
     advance(1)
     seconds["detection quality"] = time.perf_counter() - t0
@@ -589,22 +581,8 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
         notes.append("The experiments were not run (run_experiments=False).")
     seconds["total"] = time.perf_counter() - t_all
     _index(res, live, an.table, out)
-    (out / "summary.json").write_text(json.dumps(_jsonable(res.summary()), indent=1) + "\n")
+    (out / "summary.json").write_text(json.dumps(jsonable(res.summary()), indent=1) + "\n")
     return res
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, (np.integer,)):
-        return int(v)
-    if isinstance(v, (float, np.floating)):
-        return float(v) if math.isfinite(float(v)) else None
-    if isinstance(v, Path):
-        return str(v)
-    return v
 
 
 def tiny_config(**overrides: Any) -> ReproduceConfig:

@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
+from goalmine._format import fmt
 from goalmine.cli.app import PROFILE_HELP, app, comma_list, err, out, run, workers_or_default
 from goalmine.cli.progress import bars, step
 
@@ -82,8 +83,9 @@ def compare_cmd(
     summary = result.to_json_dict()
     for who in ("real", "engine"):
         s = summary[who]
-        out.print(f"{who}: {s['open_play_shots']} open-play shots, goal rate {_fmt_or_dash(s['goal_rate'])}, "
-                  f"{_fmt_or_dash(s['share_within_15m'])} within 15 m, median {_fmt_or_dash(s['median_distance'], 1)} m",
+        out.print(f"{who}: {s['open_play_shots']} open-play shots, goal rate "
+                  f"{fmt(s['goal_rate'], '.2f', missing='-')}, {fmt(s['share_within_15m'], '.2f', missing='-')} "
+                  f"within 15 m, median {fmt(s['median_distance'], '.1f', missing='-')} m",
                   highlight=False)
     if result.calibration is not None:
         c = result.calibration
@@ -94,8 +96,6 @@ def compare_cmd(
         err.print(f"wrote {output / 'index.html'} and {output / 'compare.json'}", highlight=False)
 
 
-def _fmt_or_dash(v: float | None, digits: int = 2) -> str:
-    return "-" if v is None else f"{v:.{digits}f}"
 
 
 @app.command("view")
@@ -121,4 +121,3 @@ def view_cmd(
     if open_page:
         import webbrowser
         webbrowser.open(target.resolve().as_uri())
-

@@ -9,6 +9,7 @@ from typing import Annotated, Any, cast
 import typer
 from rich.table import Table
 
+from goalmine._format import fmt
 from goalmine.cli.app import PROFILE_HELP, bench_app, comma_list, err, out, physics_app, run, workers_or_default
 from goalmine.cli.progress import bars, step
 
@@ -105,7 +106,7 @@ def replay_cmd(
         name = f"[red]{g['name']}[/]" if bad else g["name"]
         table.add_row(name, str(g["samples"]), f"{g['ks_d']:.4f}", f"{g['ks_p']:.3g}", f"{100 * g['outside_99']:.2f} %",
                       f"{g['mean_error']:+.5f}", f"{g['mean_abs_error']:.5f}", f"{g['worst_abs_error']:.4f}",
-                      _fmt(g["mean_abs_z"], ".3f"))
+                      fmt(g["mean_abs_z"], ".3f", missing="-"))
     out.print(table)
     checks = Table(title="deterministic quantities (exact to the printed precision)")
     for col in ("check", "samples", "exact", "worst diff", "worst case"):
@@ -122,12 +123,9 @@ def replay_cmd(
         worst.add_column(col, justify="right")
     for row in report.worst[:15]:
         worst.add_row(row["match"], str(row["time"]), row["object"], row["group"], row["quantity"],
-                      f"{row['predicted']:.4f}", f"{row['std']:.4f}", f"{row['actual']:.4f}", _fmt(row["pit"], ".4f"))
+                      f"{row['predicted']:.4f}", f"{row['std']:.4f}", f"{row['actual']:.4f}",
+                      fmt(row["pit"], ".4f", missing="-"))
     out.print(worst)
-
-
-def _fmt(v: float | None, spec: str) -> str:
-    return "-" if v is None else format(v, spec)
 
 
 def _replay_markdown(report: Any) -> str:
@@ -137,7 +135,7 @@ def _replay_markdown(report: Any) -> str:
     for g in report.groups:
         lines.append(f"| {g['name']} | {g['samples']} | {g['ks_d']:.4f} | {g['ks_p']:.3g} | "
                      f"{100 * g['outside_99']:.2f} % | {g['mean_error']:+.5f} | {g['mean_abs_error']:.5f} | "
-                     f"{g['worst_abs_error']:.4f} | {_fmt(g['mean_abs_z'], '.3f')} |")
+                     f"{g['worst_abs_error']:.4f} | {fmt(g['mean_abs_z'], '.3f', missing='-')} |")
     lines += ["", "| check | samples | exact | worst diff |", "|---|---|---|---|"]
     for c in report.checks:
         lines.append(f"| {c['check']} | {c['samples']} | {100 * c['share_exact']:.3f} % | {c['worst_diff']:.4g} |")
@@ -145,7 +143,7 @@ def _replay_markdown(report: Any) -> str:
               "|---|---|---|---|---|---|---|---|---|"]
     for w in report.worst:
         lines.append(f"| {w['match']} | {w['time']} | {w['object']} | {w['group']} | {w['quantity']} | "
-                     f"{w['predicted']:.4f} | {w['std']:.4f} | {w['actual']:.4f} | {_fmt(w['pit'], '.4f')} |")
+                     f"{w['predicted']:.4f} | {w['std']:.4f} | {w['actual']:.4f} | {fmt(w['pit'], '.4f', missing='-')} |")
     return "\n".join(lines) + "\n"
 
 

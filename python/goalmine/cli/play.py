@@ -104,7 +104,7 @@ def tournament_cmd(
              "teams' shot intents.")] = None,
 ) -> None:
     """Round robin between presets in parallel: progress, standings, per-match rows to Parquet."""
-    from goalmine import data, play
+    from goalmine import data, detection, play
 
     names = comma_list(teams)
     n_workers = workers_or_default(workers)
@@ -136,7 +136,7 @@ def tournament_cmd(
     err.print(f"wrote {output} ({len(frame)} matches)", highlight=False)
     if shots is not None and live is not None:
         shots_path, blocked_path = data.write_shots(live.shots, shots, live.blocked)
-        quality = play.detection_quality(live.live, live.shots, live.blocked)
+        quality = detection.detection_quality(live.live, live.shots, live.blocked)
         n, goals = len(live.shots), int(live.shots.goal.sum())
         rate = f"{goals / n:.3f}" if n else "-"
         err.print(f"{n} shots ({n / max(len(matches), 1):.1f} per match), {goals} goals (goal rate {rate}), "
@@ -162,7 +162,7 @@ def experiment_cmd(
 ) -> None:
     """The paper's experiment: A vs B on paired seeds; Table 2, 95% CIs and tests, per-match rows."""
     from goalmine import experiment
-    from goalmine.experiment_run import policy_label, run_and_write
+    from goalmine.experiment import policy_label, run_and_write
 
     n_workers = workers_or_default(workers)
     with bars() as display:

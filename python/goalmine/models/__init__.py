@@ -24,7 +24,6 @@ from goalmine.models._gbm import GBM
 from goalmine.models._kok_lda import KokLDA
 from goalmine.models._logreg import CalibratedLogReg
 from goalmine.models._paper_mlp import PaperMLP
-from goalmine.models._synthetic import synthetic_shots, truth_probability, write_shots
 from goalmine.models._train import training_rows, DEFAULT_CALIBRATION, MODEL_NAMES, make_estimator, train
 
 __all__ = [
@@ -33,6 +32,5 @@ __all__ = [
     "GBM", "KINDS", "KOK_FEATURES", "KokLDA", "MODEL_NAMES", "ModelFileError", "PaperMLP", "Preprocessing",
     "SELECTION_DROPS", "ShotData", "add_kok_features", "check_features", "describe", "export_cpp",
     "feature_matrix", "holdout_mask", "load_model", "make_estimator", "match_keys", "read_shots",
-    "resolve_features", "save_model", "score_model", "synthetic_shots", "to_model_dict", "train",
-    "truth_probability", "validate_model", "write_shots",
+    "resolve_features", "save_model", "score_model", "to_model_dict", "train", "validate_model",
 ]

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine import data
+from goalmine import _core, data
 from goalmine.errors import DatasetError
 
 SCHEMA_VERSION = "1"
@@ -31,7 +31,8 @@ KOK_FEATURES = ("angle_ball_goalie_target", "dist_ball_goalie")
 #: (AUC 0.504 in the paper, "irrelevant"). The paper also drops raw variables beaten by a
 #: derived one, without naming them, so the fallback keeps the others.
 SELECTION_DROPS = ("time",)
-GOAL_LINE_X = 52.5
+#: The x of the goal line the dataset's shooter attacks (goalmine_core::pitch, not retyped).
+GOAL_LINE_X = dict(_core.pitch_geometry())["half_length"]
 
 
 @dataclass
@@ -105,11 +106,12 @@ def add_kok_features(df: pd.DataFrame) -> pd.DataFrame:
     """Adds Kok et al.'s two variables if the table lacks them (a copy; the input is not changed).
 
     - ``angle_ball_goalie_target`` (degrees, 0..180): the angle at the ball between the lines
-      to the goalie ``(goalie_x, goalie_y)`` and to the target ``(52.5, target_y)``;
+      to the goalie ``(goalie_x, goalie_y)`` and to the target ``(GOAL_LINE_X, target_y)``;
     - ``dist_ball_goalie`` (m): distance from ball to goalie.
 
     Both are NaN when there is no goalie (``goalie_x`` NaN). Coordinates are the dataset's:
-    the shooter attacks the goal at x = +52.5.
+    the shooter attacks the goal at x = +GOAL_LINE_X. Computed by goalmine-mining, as in the
+    extracted tables.
     """
     need = [c for c in KOK_FEATURES if c not in df.columns]
     if not need:
@@ -120,21 +122,14 @@ def add_kok_features(df: pd.DataFrame) -> pd.DataFrame:
         raise DatasetError(f"cannot compute {', '.join(need)}: columns missing: {', '.join(lacking)}",
                            kind="missing_columns")
     out = df.copy()
-    bx, by = out["ball_x"].to_numpy(float), out["ball_y"].to_numpy(float)
-    gx, gy = out["goalie_x"].to_numpy(float), out["goalie_y"].to_numpy(float)
-    ty = out["target_y"].to_numpy(float)
+    # The extractor's and the Kok policy's own function (goalmine_mining::kok_variables).
+    bx, by, gx, gy, ty = (out[c].to_numpy(float).tolist() for c in base)
+    angle, dist = _core.kok_variables(bx, by, gx, gy, ty, GOAL_LINE_X)
     if "angle_ball_goalie_target" in need:
-        out["angle_ball_goalie_target"] = angle_between(gx - bx, gy - by, GOAL_LINE_X - bx, ty - by)
+        out["angle_ball_goalie_target"] = np.asarray(angle, dtype=float)
     if "dist_ball_goalie" in need:
-        out["dist_ball_goalie"] = np.hypot(gx - bx, gy - by)
+        out["dist_ball_goalie"] = np.asarray(dist, dtype=float)
     return out
-
-
-def angle_between(ax: Any, ay: Any, bx: Any, by: Any) -> Any:
-    """Unsigned angle in degrees (0..180) between vectors a and b; NaN if either is NaN."""
-    cross = np.asarray(ax) * by - np.asarray(ay) * bx
-    dot = np.asarray(ax) * bx + np.asarray(ay) * by
-    return np.degrees(np.abs(np.arctan2(cross, dot)))
 
 
 def match_keys(df: pd.DataFrame) -> np.ndarray[Any, Any]:

@@ -22,7 +22,7 @@ from goalmine.models._gbm import GBM
 from goalmine.models._kok_lda import KokLDA
 from goalmine.models._logreg import CalibratedLogReg
 from goalmine.models._paper_mlp import PaperMLP
-from goalmine.models._synthetic import FEATURES, PAPER_FEATURES, synthetic_shots
+from goalmine.testing.synthetic import FEATURES, PAPER_FEATURES, synthetic_shots
 
 #: case name -> (estimator factory, feature list)
 CASES: dict[str, tuple[Any, list[str]]] = {

@@ -21,9 +21,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine.models._data import GOAL_LINE_X, SCHEMA_VERSION, angle_between
+from goalmine import _core
+from goalmine.models._data import GOAL_LINE_X, SCHEMA_VERSION
 
-POST_Y = 7.01
+POST_Y = float(_core.server_params("v19")["goal_width"]) / 2  # the post's y, rcssserver's goal_width / 2
 PAPER_FEATURES = ["ball_x", "ball_y", "goalie_x", "goalie_y", "view_angle", "goal_opening_angle", "kick_speed",
                   "kick_direction", "target_y", "angle_ball_goalie_target", "time", "defenders_in_zone",
                   *[f"defender_{k}_{a}" for k in range(1, 7) for a in ("x", "y")]]
@@ -32,6 +33,13 @@ FEATURES = PAPER_FEATURES + DERIVED_FEATURES
 TRUTH_INTERCEPT = -2.2
 TRUTH = {"angle_ball_goalie_target": 0.09, "dist_ball_target": -0.12, "p_inside_posts": 2.5,
          "defenders_in_zone": -0.45, "goalie_reach_margin": 0.25}
+
+
+def angle_between(ax: Any, ay: Any, bx: Any, by: Any) -> Any:
+    """Unsigned angle in degrees (0..180) between vectors a and b; NaN if either is NaN."""
+    cross = np.asarray(ax) * by - np.asarray(ay) * bx
+    dot = np.asarray(ax) * bx + np.asarray(ay) * by
+    return np.degrees(np.abs(np.arctan2(cross, dot)))
 
 
 def truth_probability(df: pd.DataFrame) -> np.ndarray[Any, Any]:

@@ -37,7 +37,8 @@ import numpy as np
 import pandas as pd
 
 from goalmine import _core
-from goalmine import experiment
+from goalmine.experiment.results import write_results
+from goalmine.experiment.schedule import paired_seeds
 from goalmine.play import default_workers
 
 __all__ = ["ROW_COLUMNS", "policy_label", "run_experiment", "run_and_write"]
@@ -81,7 +82,7 @@ def run_experiment(
     policy (``kind="invalid_policy"``, naming the model file and the problem),
     preset, profile or match count.
     """
-    schedule = experiment.paired_seeds(matches, seed)
+    schedule = paired_seeds(matches, seed)
     n_workers = default_workers() if workers is None else workers
     raw = _core.play_experiment(a, b, schedule, team=team, profile=profile, workers=n_workers, progress=progress,
                                 cycles=cycles)
@@ -116,5 +117,5 @@ def run_and_write(
         "base_seed": seed, "schedule": "goalmine.experiment.paired_seeds", "team": team, "profile": profile,
         "a": a, "b": b, "cycles": cycles,
     }
-    results = experiment.write_results(rows, out_dir, policy_label(a), policy_label(b), seeds_info)
+    results = write_results(rows, out_dir, policy_label(a), policy_label(b), seeds_info)
     return rows, results
