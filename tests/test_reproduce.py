@@ -262,7 +262,7 @@ def test_experiment_replay_is_the_experiments_first_match(tmp_path: Path) -> Non
     cfg = reproduce.tiny_config(seed=5)
     a, b = f"paper:{mlp}", "naive"
     rows = run_experiment(a, b, team=cfg.experiment_team, matches=2, profile=cfg.profile, workers=1, seed=cfg.seed)
-    link = reproduce._experiment_replay(a, b, cfg, rows, tmp_path / "experiment1")
+    link = reproduce.pipeline._experiment_replay(a, b, cfg, rows, tmp_path / "experiment1")
     assert link == "experiment1/replay.html"
     html = (tmp_path / link).read_text()
     assert '"model":{"name"' in html, "A's model scores the replay's shots"

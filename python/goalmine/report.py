@@ -11,9 +11,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["esc", "figure", "html_page", "html_table", "note", "save_figure", "section"]
+__all__ = ["CSS", "esc", "figure", "html_page", "html_table", "note", "save_figure", "section"]
 
-_CSS = """
+CSS = """
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 72em; color: #222; line-height: 1.45; }
 h1 { font-size: 1.6em; } h2 { font-size: 1.25em; margin-top: 1.6em; border-bottom: 1px solid #ddd; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.95em; }
@@ -62,7 +62,7 @@ def section(title: str, *parts: str) -> str:
 
 def html_page(title: str, parts: Sequence[str]) -> str:
     """A whole HTML document from rendered parts."""
-    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title><style>{_CSS}</style>"
+    return (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title><style>{CSS}</style>"
             f"</head><body><h1>{esc(title)}</h1>{''.join(parts)}</body></html>\n")
 
 

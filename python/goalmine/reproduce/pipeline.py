@@ -1,4 +1,4 @@
-"""The paper end to end on built-in defaults (``goalmine reproduce``).
+"""The pipeline of ``goalmine reproduce``: the paper end to end on built-in defaults.
 
 Steps, each writing into one output directory:
 
@@ -17,8 +17,9 @@ e. ``experiment1/``: the paper's policy with the MLP against Kok's LDA policy (t
 f. ``replays/``: browser replays (:mod:`goalmine.view`) of the tournament shots the paper's MLP
    scores best and worst, and ``experimentN/replay.html`` of each experiment's first match, each
    match played again with its seed and a log (the same match);
-g. ``index.html``: every table and figure next to the paper's own number, the detection
-   quality, the shot counts, the seeds and the command that re-makes each figure.
+g. ``index.html`` (:mod:`goalmine.reproduce.report`): the headline first (the paper's figures
+   next to ours, the verdicts, the plots that carry them), then every table and figure with the
+   detection quality, the shot counts, the seeds and the command that re-makes each figure.
 
 >>> result = run(ReproduceConfig.quick(), "out/reproduce")   # doctest: +SKIP
 >>> result.index                                              # doctest: +SKIP
@@ -28,9 +29,6 @@ PosixPath('out/reproduce/index.html')
 from __future__ import annotations
 
 import json
-import math
-import platform
-import sys
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
@@ -40,11 +38,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from goalmine import data, play, report
-from goalmine._format import fmt, jsonable
+from goalmine import data, play
+from goalmine._format import jsonable
 from goalmine.detection import DetectionQuality, detection_quality
-from goalmine.analysis import open_play as open_play_shots
-from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS, selection_rule
+from goalmine.reproduce.report import write_index
 
 __all__ = ["PAPER", "ReproduceConfig", "ReproduceResult", "StepProgress", "run", "tiny_config"]
 
@@ -284,215 +281,6 @@ def _kok_sweep(experiment1: dict[str, Any], mlp: str, lda: str, cfg: ReproduceCo
     return rows
 
 
-def _kok_sweep_section(res: ReproduceResult) -> str:
-    cfg = res.config
-    rows = [[f"{r['threshold']:g}", r["kok_kicks_per_match"], r["kok_goals_per_match"], r["kok_effectiveness"],
-             r["paper_kicks_per_match"], r["paper_goals_per_match"], r["paper_effectiveness"],
-             fmt(r["goals_p_value"], ".3g"), f"<a href='{r['dir']}/table.md'>{r['dir']}</a>"] for r in res.kok_sweep]
-    head = ["Kok threshold", "Kok kicks/match", "Kok goals/match", "Kok effectiveness", "paper kicks/match",
-            "paper goals/match", "paper effectiveness", "goals p (Wilcoxon, pairs)", "table"]
-    return report.section(
-        "(e) Experiment 1 for each Kok threshold",
-        f"<p>The paper's policy (MLP) against Kok's LDA policy with each threshold, {cfg.experiment_matches} "
-        f"matches each, the same seeds as experiment 1. The paper does not give Kok's threshold; 0.5 (experiment 1) "
-        f"is ours. The paper's LDA team took 2.6 kicks per match at 21 % effectiveness. Command: <code>goalmine "
-        f"experiment --a paper:MLP --b 'kok:LDA?threshold=T' --team {report.esc(cfg.experiment_team)} --matches "
-        f"{cfg.experiment_matches} --seed {cfg.seed}</code>.</p>",
-        report.html_table(head, [[fmt(v) if not isinstance(v, str) else v for v in r] for r in rows]))
-
-
-# -- the report ---------------------------------------------------------------------------------
-
-
-def _version() -> str:
-    from goalmine import _core
-
-    return f"{_core.__version__} ({_core.build_profile()} build)"
-
-
-def _table(columns: list[str], rows: list[list[Any]]) -> str:
-    return report.html_table(columns, [[fmt(v) if not isinstance(v, str) else v for v in r] for r in rows])
-
-
-def _detection_section(q: DetectionQuality) -> str:
-    rows = [
-        ["precision: detected shots that were intended shots", fmt(q.precision), f"{q.matched}/{q.detected}"],
-        ["recall over intents whose ball reached goal / catch / goal line untouched", fmt(q.recall),
-         f"{q.outcome_intents} intents"],
-        ["... of those whose path at the kick crossed the goal line within the posts + 2 m",
-         fmt(q.recall_goal_directed), "the paper's rule"],
-        *[[f"precision among the detected shots with outcome {k}", fmt(v), ""]
-          for k, v in q.precision_by_outcome.items()],
-        ["raw recall over every intent", fmt(q.raw_recall), f"{q.intents} intents"],
-        ["outcome agreement (goal / caught / out) on matched shots", fmt(q.outcome_agreement), ""],
-        ["|target_y - intended y| mean (m)", fmt(q.target_error_mean, ".2f"), "kick noise"],
-        ["|target_y - intended y| p95 (m)", fmt(q.target_error_p95, ".2f"), "kick noise"],
-        ["max |target_y - kicked ball's straight path| (m)", f"{q.path_error_max:.1e}", "the detector's geometry"],
-    ]
-    fates = _table(["fate of the intent's ball (engine flags and play modes)", "intents"],
-                   [[k, v] for k, v in sorted(q.fates.items(), key=lambda kv: -kv[1])])
-    missed = _table(["outcome intents not detected: why", "intents"], [[k, v] for k, v in q.missed.items()]) \
-        if q.missed else "<p>No outcome intent was missed.</p>"
-    unmatched = _table(["detected shots without an intent", "shots"], [[k, v] for k, v in q.unmatched.items()]) \
-        if q.unmatched else "<p>Every detected shot was an intended shot.</p>"
-    text = (
-        "<p>Every kick a team makes to shoot is recorded as an intent (cycle of the kick command, shooter, target). "
-        "A detected shot matches an intent of the same match and shooter whose kick cycle is the detected kick "
-        "cycle (the detector reports the cycle of the kick command; the frame after it shows the kicked ball). The "
-        "ball's fate after each intended kick is read from the engine's own flags and play modes, not from the "
-        "detector: a shot in the paper's sense reaches a goal, the goalie's hands or the goal line without another "
-        "player's touch; a kick blocked by a defender is no shot.</p>"
-        "<p>Reading: the detector's target_y is the kicked ball's straight path to rounding error, so its gap to "
-        "the intended y is the kick noise, not a detection error. Intents it misses went wide of the posts + 2 m "
-        "margin through that noise (by the paper's rule such a kick is not goal-directed). Detected shots without "
-        "an intent are kicks no team meant as shots (passes, crosses, clearances) whose path was goal-directed and "
-        "that ended in the goalie's hands, the goal or over the line: shots by the paper's rule, which knows no "
-        "intent, so precision against intent cannot reach 1 without leaving the paper's definition (the paper: "
-        "\"we do not know exactly when an agent kicks the ball towards the opponent's goal\").</p>")
-    return report.section("Shot detection against the teams' intents", text,
-                          _table(["measure", "value", "over"], rows), fates, missed, unmatched)
-
-
-def _table2_html(exp: dict[str, Any], paper: Any) -> str:
-    t = exp["table2"]
-    a, b = t["a"], t["b"]
-    cols = ["Metrics", a["name"], b["name"]] + ([paper.a.name, paper.b.name] if paper is not None else [])
-
-    def pm(side: Any, mean: str, std: str) -> str:
-        m, s = side[mean] if isinstance(side, dict) else getattr(side, mean), \
-            side[std] if isinstance(side, dict) else getattr(side, std)
-        return f"{fmt(m, '.2f')} ± {fmt(s, '.3f')}"
-
-    def get(side: Any, k: str) -> Any:
-        return side[k] if isinstance(side, dict) else getattr(side, k)
-
-    rows: list[list[Any]] = []
-    for label, key in (("Kicks to goal", "kicks"), ("Goals", "goals"), ("Effectiveness", "effectiveness"),
-                       ("Wins", "wins"), ("Losses", "losses"), ("Draws", "draws")):
-        row = [label, fmt(get(a, key)), fmt(get(b, key))]
-        if paper is not None:
-            row += [fmt(get(paper.a, key)), fmt(get(paper.b, key))]
-        rows.append(row)
-    for label, mean, std in (("Kicks per match", "kicks_mean", "kicks_std"),
-                             ("Goals per match", "goals_mean", "goals_std")):
-        row = [label, pm(a, mean, std), pm(b, mean, std)]
-        if paper is not None:
-            row += [pm(paper.a, mean, std), pm(paper.b, mean, std)]
-        rows.append(row)
-    rows.append(["Matches", str(t["matches"]), str(t["matches"])] + ([str(paper.matches)] * 2 if paper else []))
-    return report.html_table(cols, rows)
-
-
-def _shot_replays_html(links: list[dict[str, Any]]) -> str:
-    if not links:
-        return ""
-    items = "".join(f"<li><a href='{report.esc(r['page'])}'>{r['label']} scored shot</a>: the paper MLP's score "
-                    f"{r['score']:.3f}, {report.esc(r['outcome'])}, cycle {r['cycle']} of {report.esc(r['match'])} "
-                    f"(seed {r['seed']})</li>" for r in links)
-    return (f"<p>Replays (<code>goalmine view</code>) of the shots the paper's MLP scores best and worst, with "
-            f"its view of each (the 15 targets by P(inside posts) and by score, the policy's decision):</p><ul>{items}</ul>")
-
-
-def _index(res: ReproduceResult, live: play.LiveTournament, analysis_table: pd.DataFrame, out: Path) -> Path:
-    from goalmine.experiment import PAPER_TABLE2
-
-    cfg = res.config
-    esc = report.esc
-    shots = live.shots
-    open_play = open_play_shots(shots)
-    per_team = []
-    for team in cfg.teams:
-        mine = shots[((shots.side == "l") & (shots.left_team == team)) | ((shots.side == "r") & (shots.right_team == team))]
-        per_team.append([team, len(mine), int(mine.goal.sum()), float(mine.goal.mean()) if len(mine) else float("nan")])
-    parts: list[str] = []
-    parts.append(report.section(
-        "This run",
-        f"<p>Re-make every figure with <code>{esc(cfg.command())}</code> (seed {cfg.seed}: the tournament's base "
-        f"seed, the test split and models' seed, the bootstraps' seed and the experiments' base seed; profile "
-        f"{esc(cfg.profile)}). Each sub-step has its own command, listed with its section. goalmine "
-        f"{esc(_version())}, Python {esc(sys.version.split()[0])}, {esc(platform.platform())}.</p>",
-        _table(["step", "seconds"], [[k, v] for k, v in res.seconds.items()]),
-        *[report.note(n) for n in res.notes]))
-    parts.append(report.section(
-        "(a) Data: a tournament of teams of different levels, shots mined live",
-        f"<p>{res.matches} matches ({len(cfg.teams)} presets, round robin, {cfg.rounds} round(s) each side; "
-        f"{'normal time ' + str(cfg.cycles) + ' cycles' if cfg.cycles else 'full matches'}): {res.shots} shots "
-        f"({res.shots / max(res.matches, 1):.1f} per match), {int(shots.goal.sum())} goals, goal rate "
-        f"{fmt(res.goal_rate)}; {len(open_play)} open-play shots; {len(live.blocked)} goal-directed kicks blocked "
-        f"or interrupted. The paper mined about {PAPER['kicks']} kicks from RoboCup tournament logs.</p>"
-        f"<p>Files: <a href='tournament/shots.parquet'>tournament/shots.parquet</a> (schema 1; blocked kicks "
-        f"beside it), <a href='tournament/matches.parquet'>tournament/matches.parquet</a>. Command: "
-        f"<code>goalmine tournament --teams {','.join(cfg.teams)} --rounds {cfg.rounds} --seed {cfg.seed} "
-        f"--profile {cfg.profile} -o matches.parquet --shots shots.parquet</code>.</p>",
-        _table(["team (shooting side)", "shots", "goals", "goal rate"], per_team)))
-    parts.append(_detection_section(res.detection))
-    kept = analysis_table[["variable", "paper", "missing_pct", "auc", "auc_lo", "auc_hi", "direction", "selected"]]
-    rows = [[r.variable, "yes" if r.paper else "", r.missing_pct, r.auc, f"{fmt(r.auc_lo)}-{fmt(r.auc_hi)}",
-             r.direction, "yes" if r.selected else "no"] for r in kept.sort_values("auc", ascending=False).itertuples()]
-    figs = sorted((out / "analysis").glob("roc_*.png"))
-    n_paper = int(kept["paper"].sum())
-    n_paper_kept = int((kept["paper"] & kept["selected"]).sum())
-    parts.append(report.section(
-        "(b) Univariate analysis (the paper's III.B, Fig. 1)",
-        f"<p>{len(res.selected)} of {len(kept)} variables kept ({esc(selection_rule(MIN_AUC_DISTANCE, MAX_MISSING, MIN_CLASS_ROWS))} "
-        f"On the training matches.) Of the paper's {n_paper} raw "
-        f"variables, {n_paper_kept} kept. The paper kept {PAPER['selected']} of its {PAPER['variables']}. Full "
-        f"report: <a href='analysis/index.html'>analysis/index.html</a>. Command: <code>goalmine analyze "
-        f"shots.parquet --bootstrap {cfg.n_boot} --seed {cfg.seed} -o analysis</code>.</p>",
-        _table(["variable", "paper's", "missing %", "AUC", "95% CI", "dir", "kept"], rows),
-        *[report.figure(f"analysis/{p.name}", f"ROC curves of single variables ({i + 1})") for i, p in enumerate(figs)]))
-    ev_rows = []
-    for r in res.evaluation:
-        is_mlp = r["model"] == "paper-mlp" and not r["name"].endswith("[uncalibrated]")
-        ev_rows.append([r.get("label", r["name"]), r["auc"], f"{fmt(r['auc_ci'][0])}-{fmt(r['auc_ci'][1])}",
-                        fmt(PAPER["auc"]) if is_mlp else "", r["ks2"], fmt(PAPER["ks2"]) if is_mlp else "",
-                        r["brier"], r["log_loss"], r["ece"]])
-    parts.append(report.section(
-        "(c, d) Models on one independent test set (the paper's Fig. 2 and 3)",
-        f"<p>A quarter of the matches (seed {cfg.seed}) is the one test set of every model; each model file lists "
-        f"its training matches and the evaluation checks none is a test match. The paper's MLP uses the paper's "
-        f"variables the analysis kept; Kok's LDA its two variables; logreg and GBM every variable. Best learner "
-        f"for experiment 2 (log loss on a validation split of the training matches; the test matches unseen): <b>{esc(res.best_learner)}</b>. Full report: "
-        f"<a href='evaluation/index.html'>evaluation/index.html</a>; model files in <code>models/</code>. Commands: "
-        f"<code>goalmine train shots.parquet --model M --seed {cfg.seed} -o M.json</code>, <code>goalmine evaluate "
-        f"models/*.json --data shots.parquet --seed {cfg.seed} --n-boot {cfg.n_boot} -o evaluation</code>.</p>",
-        _table(["model", "AUC", "95% CI", "paper AUC", "KS2", "paper KS2", "Brier", "log loss", "ECE"], ev_rows),
-        report.figure("evaluation/cdf.png", "Class CDFs of each score; KS2 is the largest gap (paper's Fig. 2)."),
-        report.figure("evaluation/roc.png", "ROC curves on the test set (paper's Fig. 3)."),
-        report.figure("evaluation/reliability.png", "Reliability diagram."),
-        _shot_replays_html(res.shot_replays)))
-    if res.experiments:
-        for key, title, paper in (("experiment1", "(e) Experiment 1: the paper's policy (MLP) vs Kok's LDA policy "
-                                                  "(the paper's Table 2)", PAPER_TABLE2),
-                                  ("experiment2", "(e) Experiment 2: the best learner vs the paper's MLP, both in "
-                                                  "the paper's policy", None)):
-            exp = res.experiments.get(key)
-            if exp is None:
-                continue
-            results = exp["results"]
-            tests = results.get("tests", {})
-            test_rows = [[k, fmt(v.get("statistic")), fmt(v.get("p_value"), ".4g"), str(v.get("reading", ""))]
-                         for k, v in tests.items()]
-            parts.append(report.section(
-                title,
-                f"<p>{cfg.experiment_matches} matches of {esc(cfg.experiment_team)} teams that differ only in their "
-                f"shoot policy ({esc(exp['a'])} vs {esc(exp['b'])}), seed pairs played with sides swapped (base seed "
-                f"{cfg.seed}). Files: <a href='{exp['dir']}/table.md'>{exp['dir']}/table.md</a>, "
-                f"<a href='{exp['dir']}/results.json'>results.json</a>. Command: <code>goalmine experiment "
-                f"--a {esc(exp['a'])} --b {esc(exp['b'])} --team {esc(cfg.experiment_team)} --matches "
-                f"{cfg.experiment_matches} --seed {cfg.seed}</code>."
-                + (f" Replay of its first match: <a href='{exp['replay']}'>{exp['replay']}</a> "
-                   f"(<code>goalmine view</code>)." if exp.get("replay") else "") + "</p>",
-                _table2_html(exp, paper),
-                _table(["test", "statistic", "p-value", "reading"], test_rows),
-                f"<p><b>Verdict.</b> {esc(results.get('verdict', ''))}</p>"))
-    if res.kok_sweep:
-        parts.append(_kok_sweep_section(res))
-    page = out / "index.html"
-    page.write_text(report.html_page("goalmine: the goal-scoring paper, reproduced", parts))
-    return page
-
-
 # -- the whole run ------------------------------------------------------------------------------
 
 
@@ -563,7 +351,7 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
                           evaluation=evaluation, best_learner=best, shot_replays=shot_replays, seconds=seconds,
                           notes=notes)
     # A report of the steps so far: a failing experiment still leaves one.
-    _index(res, live, an.table, out)
+    write_index(res, live, an.table, out)
     if config.run_experiments:
         mlp, lda, best_path = (str(model_paths["paper-mlp"].resolve()), str(model_paths["kok-lda"].resolve()),
                                str(model_paths[best].resolve()))
@@ -580,7 +368,7 @@ def run(config: ReproduceConfig, out_dir: str | Path, *, progress: StepProgress 
     else:
         notes.append("The experiments were not run (run_experiments=False).")
     seconds["total"] = time.perf_counter() - t_all
-    _index(res, live, an.table, out)
+    write_index(res, live, an.table, out)
     (out / "summary.json").write_text(json.dumps(jsonable(res.summary()), indent=1) + "\n")
     return res
 
