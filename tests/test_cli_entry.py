@@ -72,3 +72,33 @@ def test_version_is_answered_without_typer_and_says_what_the_typer_command_says(
 
     assert fast.stdout == runner.invoke(app, ["version"]).stdout
     assert fast.stdout.startswith("goalmine ") and "build)" in fast.stdout
+
+
+def test_each_command_is_registered_by_the_module_main_loads_for_it() -> None:
+    """`main` imports only COMMAND_MODULES[argv[1]] for a listed command: that module must be the one
+    whose functions the command (or every command of the group) runs. An unlisted command still
+    works (main then loads every command)."""
+    import typer.main
+
+    from goalmine.cli import COMMAND_MODULES, app
+
+    group = typer.main.get_command(app)
+    assert isinstance(group, typer.main.TyperGroup)
+    for name, command in group.commands.items():
+        if name not in COMMAND_MODULES:
+            continue
+        commands = list(getattr(command, "commands", {}).values()) or [command]
+        modules = {c.callback.__module__ for c in commands if c.callback is not None}
+        assert modules == {f"goalmine.cli.{COMMAND_MODULES[name]}"}, (name, modules)
+    assert set(COMMAND_MODULES) <= set(group.commands)
+
+
+def test_a_command_runs_with_only_its_module_loaded(tmp_path: Path) -> None:
+    from goalmine import play
+
+    match = play.play_match("weak", "weak", 1, "v19", tmp_path, False, 40)
+    run = subprocess.run([sys.executable, "-m", "goalmine.cli", "log", "info", "--json", str(match.rcg)],
+                         capture_output=True, text=True, check=True)
+    assert '"frames"' in run.stdout
+    loaded = _modules_loaded_by(["log", "info", str(match.rcg)], ("goalmine.cli.data", "goalmine.cli.play"))
+    assert loaded == ["goalmine.cli.data"]

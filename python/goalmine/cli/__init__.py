@@ -8,17 +8,18 @@
 
 Start-up time is part of the interface (BENCHMARKS.md, "Command-line start-up"): this package
 imports nothing until :func:`main` knows what was asked. ``goalmine version`` is answered without
-typer or rich (the same line the typer command prints); every other command loads the typer app,
-and each command imports the modules it needs (numpy, pandas, pyarrow, matplotlib behind them)
-only when it runs.
+typer or rich (the same line the typer command prints); any other command loads the typer app with
+the one module that registers it (:data:`COMMAND_MODULES`), and each command imports the modules it
+needs (numpy, pandas, pyarrow, matplotlib behind them) only when it runs.
 """
 
 from __future__ import annotations
 
+import importlib
 import sys
 from typing import Any
 
-__all__ = ["app", "load", "main", "version_line"]
+__all__ = ["COMMAND_MODULES", "app", "load", "main", "version_line"]
 
 
 def version_line() -> str:
@@ -40,6 +41,18 @@ def load() -> Any:
     return app
 
 
+#: The module that registers each top-level command and group. For one of these, :func:`main`
+#: imports that module only, so that typer builds the commands asked for and not all of them; for
+#: anything else (``--help``, a typo, a command not listed here) it loads every command.
+COMMAND_MODULES = {
+    "presets": "play", "match": "play", "tournament": "play", "experiment": "play",
+    "train": "models", "evaluate": "models", "export-cpp": "models",
+    "extract": "data", "analyze": "data", "log": "data",
+    "compare": "compare", "view": "compare", "reproduce": "reproduce",
+    "physics": "physics", "bench": "physics",
+}
+
+
 def main() -> None:
     """Entry point of the ``goalmine`` console script."""
     if sys.argv[1:] == ["version"]:
@@ -47,7 +60,11 @@ def main() -> None:
         return
     from goalmine.cli.app import main as run_app
 
-    load()
+    module = COMMAND_MODULES.get(sys.argv[1]) if len(sys.argv) > 1 else None
+    if module is None:
+        load()
+    else:
+        importlib.import_module(f"goalmine.cli.{module}")
     run_app()
 
 
