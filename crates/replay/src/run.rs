@@ -111,13 +111,36 @@ fn grid(q: Quantity) -> f64 {
 pub(crate) struct WorkerTally {
     pub tally: Tally,
     draws: Vec<f64>,
+    /// Each draw's group per object (draw-major, [`OBJECTS`] a draw).
+    draw_groups: Vec<Group>,
+    frame: Frame,
     scratch: Option<World>,
 }
 
 impl WorkerTally {
     pub fn new(opts: &ReplayOptions) -> Self {
-        WorkerTally { tally: Tally::new(opts.worst_per_group), draws: vec![0.0; opts.draws * SLOTS], scratch: None }
+        WorkerTally {
+            tally: Tally::new(opts.worst_per_group),
+            draws: vec![0.0; opts.draws * SLOTS],
+            draw_groups: vec![Group::Idle; opts.draws * OBJECTS],
+            frame: Frame::empty(),
+            scratch: None,
+        }
     }
+}
+
+/// Object `j`'s group in the step from `now` to `next` (None: a player not
+/// on the pitch in both frames); `mode_change`: the referee changed the
+/// play mode in the step.
+fn object_group(now: &Frame, next: &Frame, cycle: &Cycle, j: usize, mode_change: bool) -> Option<Group> {
+    if j == BALL {
+        return Some(ball_group(now, next, mode_change));
+    }
+    if !now.players[j].is_enabled() || !next.players[j].is_enabled() {
+        return None;
+    }
+    let h = &cycle.hidden[j];
+    Some(player_group(now, next, j, &cycle.commands[j], h.tackle_cycles > 0 || h.foul_cycles > 0, mode_change))
 }
 
 /// Replays one cycle into `w`.
@@ -133,6 +156,8 @@ fn replay_cycle(
     start.set_last_touch(cycle.last_touch);
     let seed = opts.seed ^ (u64::from(now.time) << 20) ^ (cycle.index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     let draws = &mut w.draws;
+    let draw_groups = &mut w.draw_groups;
+    let frame = &mut w.frame;
     let mut first: Option<World> = None;
     let mut rounding = Rounding::show_record();
     if !opts.position_rounding {
@@ -148,39 +173,56 @@ fn replay_cycle(
                 row[j * Quantity::COUNT + q.index()] = engine_value(world, j, q);
             }
         }
+        world.write_frame(frame);
+        let mode_change = frame.play_mode != now.play_mode;
+        for j in 0..OBJECTS {
+            draw_groups[k * OBJECTS + j] = object_group(now, frame, cycle, j, mode_change).unwrap_or(Group::Idle);
+        }
         if k == 0 {
             first = Some(world.clone());
         }
     });
     let mut ties = Rng::new(seed ^ 0x0050_4954);
     let n = opts.draws;
-    let mut units = vec![0i64; n];
+    let mut units = Vec::with_capacity(n);
+    let mut kept = Vec::with_capacity(n);
     for j in 0..OBJECTS {
-        let group = if j == BALL {
-            ball_group(now, next, cycle.mode_change)
+        let Some(group) = object_group(now, next, cycle, j, cycle.mode_change) else { continue };
+        // The group is what happened in the log (a tackle that got the ball,
+        // a collision, no foul called...), so the real value is compared with
+        // the draws in which the same happened: the engine's distribution
+        // given the group. Where no draw reproduced it, all draws are used
+        // (and counted); a mode change (which the rcl may show without the
+        // frames, a drop ball back to play_on) is compared with all draws.
+        kept.clear();
+        if group == Group::ModeChange {
+            kept.extend(0..n);
         } else {
-            if !now.players[j].is_enabled() || !next.players[j].is_enabled() {
-                continue;
-            }
-            let h = &cycle.hidden[j];
-            player_group(now, next, j, &cycle.commands[j], h.tackle_cycles > 0 || h.foul_cycles > 0, cycle.mode_change)
-        };
+            kept.extend((0..n).filter(|&k| w.draw_groups[k * OBJECTS + j] == group));
+        }
+        let reproduced = kept.len();
+        if kept.is_empty() {
+            kept.extend(0..n);
+        }
+        w.tally.add_object(group, reproduced as f64 / n as f64);
+        let m = kept.len();
         for q in Quantity::ALL {
             let Some(real) = recorded(next, j, q) else { continue };
             let g = grid(q);
             let mut sum = 0.0;
             let mut sum_sq = 0.0;
-            for k in 0..n {
-                let mut d = draws[k * SLOTS + j * Quantity::COUNT + q.index()];
+            units.clear();
+            for &k in &kept {
+                let mut d = w.draws[k * SLOTS + j * Quantity::COUNT + q.index()];
                 if q == Quantity::Body {
                     d = real + normalize_deg(d - real);
                 }
                 sum += d;
                 sum_sq += d * d;
-                units[k] = (d / g).round() as i64;
+                units.push((d / g).round() as i64);
             }
-            let mean = sum / n as f64;
-            let std = ((sum_sq / n as f64 - mean * mean).max(0.0) * n as f64 / (n.max(2) - 1) as f64).sqrt();
+            let mean = sum / m as f64;
+            let std = ((sum_sq / m as f64 - mean * mean).max(0.0) * m as f64 / (m.max(2) - 1) as f64).sqrt();
             let pit = randomized_pit((real / g).round() as i64, &units, ties.unit());
             let err = real - mean;
             let case = Case {

@@ -147,10 +147,20 @@ struct CheckAcc {
     worst: Option<(f64, Case)>,
 }
 
+/// How often the draws reproduced what happened to an object.
+#[derive(Debug, Clone, Copy, Default)]
+struct ObjectAcc {
+    n: u64,
+    /// No draw in the object's group.
+    unreproduced: u64,
+    sum_share: f64,
+}
+
 /// Everything a replay accumulates.
 #[derive(Debug, Clone)]
 pub struct Tally {
     samples: Vec<SampleAcc>,
+    objects: Vec<ObjectAcc>,
     worst: Vec<Vec<(f64, Case)>>,
     checks: Vec<CheckAcc>,
     keep: usize,
@@ -168,6 +178,7 @@ impl Tally {
     pub fn new(keep: usize) -> Self {
         Tally {
             samples: vec![SampleAcc::default(); Group::ALL.len() * Quantity::COUNT],
+            objects: vec![ObjectAcc::default(); Group::ALL.len()],
             worst: vec![Vec::new(); Group::ALL.len()],
             checks: vec![CheckAcc::default(); Check::ALL.len()],
             keep,
@@ -198,6 +209,16 @@ impl Tally {
         }
     }
 
+    /// One object-cycle of group `g`: `share` of the draws fell in the same group.
+    pub fn add_object(&mut self, g: Group, share: f64) {
+        let a = &mut self.objects[g.index()];
+        a.n += 1;
+        a.sum_share += share;
+        if share == 0.0 {
+            a.unreproduced += 1;
+        }
+    }
+
     /// One deterministic comparison: `diff` within `tol` counts as exact.
     pub fn add_check(&mut self, c: Check, diff: f64, tol: f64, case: impl FnOnce() -> Case) {
         let a = &mut self.checks[c.index()];
@@ -212,6 +233,11 @@ impl Tally {
     pub fn merge(&mut self, o: Tally) {
         for (a, b) in self.samples.iter_mut().zip(o.samples) {
             a.merge(b);
+        }
+        for (a, b) in self.objects.iter_mut().zip(o.objects) {
+            a.n += b.n;
+            a.unreproduced += b.unreproduced;
+            a.sum_share += b.sum_share;
         }
         for (a, b) in self.worst.iter_mut().zip(o.worst) {
             for (s, c) in b {
@@ -246,9 +272,24 @@ impl Tally {
             if pooled.pits.is_empty() {
                 continue;
             }
-            let summary = Summary::of(g.name(), pooled, bins);
+            let mut summary = Summary::of(g.name(), pooled, bins);
+            // The coordinates of one object-cycle share its noise draw (the
+            // ball's x and vx PITs are nearly equal), so the pooled PITs are
+            // not independent and their KS p-value would overstate the
+            // evidence: the group's p is the per-coordinate tests' smallest,
+            // Bonferroni-corrected.
+            let k = by_quantity.len() as f64;
+            summary.ks_p = by_quantity.iter().map(|q| q.ks_p).fold(1.0f64, |a, p| a.min(p * k)).min(1.0);
             let worst = self.worst[g.index()].iter().map(|(_, c)| c.clone()).collect();
-            groups.push(GroupReport { summary, by_quantity, worst });
+            let o = self.objects[g.index()];
+            groups.push(GroupReport {
+                summary,
+                by_quantity,
+                worst,
+                object_cycles: o.n,
+                reproduced_share: if o.n > 0 { o.sum_share / o.n as f64 } else { f64::NAN },
+                unreproduced: o.unreproduced,
+            });
         }
         let checks = Check::ALL
             .iter()
@@ -280,7 +321,9 @@ pub struct Summary {
     pub name: String,
     /// Coordinates compared.
     pub samples: u64,
-    /// Kolmogorov-Smirnov distance of the PITs from uniform, and its p-value.
+    /// Kolmogorov-Smirnov distance of the PITs from uniform, and its p-value
+    /// (for a group: the smallest of its coordinates' p-values times their
+    /// number, as the coordinates of one object-cycle are not independent).
     pub ks_d: f64,
     pub ks_p: f64,
     /// Share of coordinates outside the engine's central 99 % (calibrated: 0.01).
@@ -324,6 +367,13 @@ pub struct GroupReport {
     pub by_quantity: Vec<Summary>,
     /// The group's most surprising cases outside the 99 % region.
     pub worst: Vec<Case>,
+    /// Object-cycles in the group.
+    pub object_cycles: u64,
+    /// Mean share of the draws in which the same happened (the same group):
+    /// the PITs compare the real value with those draws only.
+    pub reproduced_share: f64,
+    /// Object-cycles no draw reproduced (compared with all draws).
+    pub unreproduced: u64,
 }
 
 /// One deterministic check.

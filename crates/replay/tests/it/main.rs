@@ -2,6 +2,7 @@
 //! out calibrated, and a wrong parameter must show in the group it affects)
 //! and against the real rcssserver logs (pairing, bad input).
 
+mod conditioning;
 mod engine_log;
 mod real_logs;
 
