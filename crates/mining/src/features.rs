@@ -13,7 +13,6 @@
 
 use crate::context::{normal_cdf, ShotContext};
 use crate::scene::Scene;
-use goalmine_core::kinematics::ball_cycles_to;
 use goalmine_core::{math, normalize_deg, Vec2};
 
 /// One shot variable.
@@ -285,27 +284,60 @@ fn goalie_along_shot_line(s: &Scene) -> f64 {
 /// of D(n) = v (n - c (1 - decay^n)), c = decay / (1 - decay), with
 /// v = min(v_max, accel / (1 - decay)) (the dash model of rcss-physics.md
 /// 5.2), by two Newton steps from the asymptote n = dist / v + c.
+#[cfg(test)]
 pub(crate) fn dash_cycles(dist: f64, accel: f64, decay: f64, v_max: f64) -> f64 {
-    if dist <= 0.0 {
-        return 0.0;
+    DashModel::new(accel, decay, v_max).cycles(dist)
+}
+
+/// [`dash_cycles`] for one player: what does not depend on the distance,
+/// worked out once.
+struct DashModel {
+    /// Top speed v.
+    v: f64,
+    /// c = decay / (1 - decay).
+    c: f64,
+    /// ln decay (< 0).
+    ln_d: f64,
+}
+
+impl DashModel {
+    fn new(accel: f64, decay: f64, v_max: f64) -> Self {
+        DashModel { v: v_max.min(accel / (1.0 - decay)), c: decay / (1.0 - decay), ln_d: math::ln(decay) }
     }
-    let v = v_max.min(accel / (1.0 - decay));
-    if v <= 0.0 {
-        return f64::INFINITY;
+
+    fn cycles(&self, dist: f64) -> f64 {
+        if dist <= 0.0 {
+            return 0.0;
+        }
+        let DashModel { v, c, ln_d } = *self;
+        if v <= 0.0 {
+            return f64::INFINITY;
+        }
+        let mut n = dist / v + c;
+        // Past ~12 cycles decay^n is below 1e-4 of a cycle's worth: the asymptote is exact enough.
+        let steps = if n * -ln_d > 9.0 { 0 } else { 2 };
+        for _ in 0..steps {
+            // decay^n for a fractional n, as exp(n ln decay): ln decay is at hand, and exp is a fifth of pow's cost.
+            let dn = math::exp(n * ln_d);
+            let f = v * (n - c * (1.0 - dn)) - dist;
+            let df = v * (1.0 + c * dn * ln_d);
+            n -= f / df;
+        }
+        n.max(0.0)
     }
-    let c = decay / (1.0 - decay);
-    let ln_d = math::ln(decay);
-    let mut n = dist / v + c;
-    // Past ~12 cycles decay^n is below 1e-4 of a cycle's worth: the asymptote is exact enough.
-    let steps = if n * -ln_d > 9.0 { 0 } else { 2 };
-    for _ in 0..steps {
-        // decay^n for a fractional n, as exp(n ln decay): ln decay is at hand, and exp is a fifth of pow's cost.
-        let dn = math::exp(n * ln_d);
-        let f = v * (n - c * (1.0 - dn)) - dist;
-        let df = v * (1.0 + c * dn * ln_d);
-        n -= f / df;
+
+    /// A lower bound of [`DashModel::cycles`] without exp: D is convex, so
+    /// Newton from the asymptote stays at or above the root n*, and
+    /// n* = x + c (1 - decay^n*) >= x + c (1 - e^(-a x)) >= x + c a x / (1 + a x)
+    /// with x = dist / v, a = -ln decay (e^(a x) >= 1 + a x).
+    fn cycles_lower_bound(&self, dist: f64) -> f64 {
+        if dist <= 0.0 || self.v <= 0.0 {
+            return 0.0;
+        }
+        let x = dist / self.v;
+        let ax = -self.ln_d * x;
+        x + self.c * ax / (1.0 + ax)
     }
-    n.max(0.0)
 }
 
 fn goalie_reach_margin(s: &Scene) -> f64 {
@@ -315,32 +347,44 @@ fn goalie_reach_margin(s: &Scene) -> f64 {
     }
     let t = &g.ptype;
     let accel = s.max_dash_power * t.dash_power_rate * t.effort_max;
-    let v_top = t.player_speed_max.min(accel / (1.0 - t.player_decay));
+    let dash = DashModel::new(accel, t.player_decay, t.player_speed_max);
     let reach = s.catch_reach();
     let body = Vec2::polar(1.0, g.body.to_radians());
     let cos_no_turn = std::f64::consts::FRAC_1_SQRT_2; // within 45 degrees of the body: no turn first
-    let to_line = (s.goal_test_x - s.ball.x) / s.dir.x;
-    let last = ball_cycles_to(to_line, s.speed, s.ball_decay).unwrap_or(60.0).min(60.0);
-    let mut margin = f64::INFINITY;
+    let to_line = s.to_line;
+    let last = s.cycles_to_line.unwrap_or(60.0).min(60.0);
+    // The ball's points along its path, a cycle apart, up to the goal line
+    // (at most 60 cycles).
+    let mut path = [(0.0f64, 0.0f64); 61];
+    let mut points = 0;
     let (mut n, mut travelled, mut v) = (0.0f64, 0.0, s.speed);
     loop {
         let (cycles, dist) = if n + 1.0 <= last { (n + 1.0, travelled + v) } else { (last, to_line.min(travelled + v)) };
-        let p = s.ball + s.dir * dist;
-        let rel = p - g.pos;
-        let gap = rel.norm() - reach;
-        // dash_cycles(gap) >= gap / v_top: skip points that cannot lower the minimum.
-        if gap <= 0.0 {
-            margin = margin.min(-cycles);
-        } else if gap / v_top - cycles < margin {
-            let turn = if body.dot(rel) < cos_no_turn * (gap + reach) { 1.0 } else { 0.0 };
-            margin = margin.min(turn + dash_cycles(gap, accel, t.player_decay, t.player_speed_max) - cycles);
-        }
-        if cycles >= last {
+        path[points] = (cycles, dist);
+        points += 1;
+        if cycles >= last || points == path.len() {
             break;
         }
         n = cycles;
         travelled += v;
         v *= s.ball_decay;
+    }
+    // From the goal line back: the goalie usually stands nearest the path's
+    // end, so the minimum comes first and the lower bound skips the rest.
+    let mut margin = f64::INFINITY;
+    for &(cycles, dist) in path[..points].iter().rev() {
+        let p = s.ball + s.dir * dist;
+        let rel = p - g.pos;
+        let gap = rel.norm() - reach;
+        if gap <= 0.0 {
+            margin = margin.min(-cycles);
+        } else {
+            let turn = if body.dot(rel) < cos_no_turn * (gap + reach) { 1.0 } else { 0.0 };
+            // A point whose lower bound cannot lower the minimum is skipped.
+            if turn + dash.cycles_lower_bound(gap) - cycles < margin {
+                margin = margin.min(turn + dash.cycles(gap) - cycles);
+            }
+        }
     }
     margin
 }
@@ -443,8 +487,7 @@ fn ball_cycles_to_goal_line(s: &Scene) -> f64 {
     if !s.has_target() {
         return f64::NAN;
     }
-    let to_line = (s.goal_test_x - s.ball.x) / s.dir.x;
-    ball_cycles_to(to_line, s.speed, s.ball_decay).unwrap_or(f64::NAN)
+    s.cycles_to_line.unwrap_or(f64::NAN)
 }
 
 fn angle_between(a: Vec2, b: Vec2) -> f64 {

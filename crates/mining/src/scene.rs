@@ -3,6 +3,7 @@
 //! only: building a scene allocates nothing.
 
 use crate::context::{ShotContext, SigmaModel};
+use goalmine_core::kinematics::ball_cycles_to;
 use goalmine_core::{normalize_deg, pitch, PlayerType, Vec2};
 
 /// The opposing goalie as the shooter sees it.
@@ -42,6 +43,11 @@ pub(crate) struct Scene {
     pub half_width: f64,
     /// Where the ball's straight path crosses the goal line (NaN if it moves away from it).
     pub target_y: f64,
+    /// With a target: the distance along the ball's path to the goal test
+    /// line, and the cycles the noise-free ball needs for it (None if it
+    /// stops before); worked out once per kick for the variables that need it.
+    pub to_line: f64,
+    pub cycles_to_line: Option<f64>,
     pub goalie: Option<GoalieView>,
     /// Opponents other than the goalie, by distance to the ball.
     pub defenders: [Defender; 11],
@@ -116,6 +122,8 @@ impl Scene {
             goal_x,
             half_width: sp.goal_half_width(),
             target_y: f64::NAN,
+            to_line: f64::NAN,
+            cycles_to_line: None,
             goalie,
             defenders,
             n_defenders: n,
@@ -146,6 +154,13 @@ impl Scene {
         } else {
             f64::NAN
         };
+        if self.has_target() {
+            self.to_line = (self.goal_test_x - self.ball.x) / self.dir.x;
+            self.cycles_to_line = ball_cycles_to(self.to_line, self.speed, self.ball_decay);
+        } else {
+            self.to_line = f64::NAN;
+            self.cycles_to_line = None;
+        }
     }
 
     /// The target point on the goal line (NaN y when there is none).
