@@ -162,6 +162,21 @@ fn dash_cycles_inverts_the_dash_model() {
 }
 
 #[test]
+fn the_reach_margins_lower_bound_never_exceeds_the_dash_cycles() {
+    // The bound lets the reach margin skip points; one above the value would
+    // skip a point that lowers the minimum.
+    for (accel, decay, v_max) in [(0.6, 0.4, 1.05), (0.6, 0.5, 1.2), (0.45, 0.35, 1.0), (1.0, 0.6, 1.3)] {
+        let m = DashModel::new(accel, decay, v_max);
+        for k in 0..4000 {
+            let dist = 0.001 * f64::from(k) * f64::from(k) / 100.0;
+            let (lo, n) = (m.cycles_lower_bound(dist), m.cycles(dist));
+            assert!(lo <= n, "decay {decay}, dist {dist}: bound {lo} > {n}");
+            assert!(n - lo < m.c + 1e-9, "the bound is within c of the value: {lo} vs {n}");
+        }
+    }
+}
+
+#[test]
 fn goalie_far_from_the_path_is_beaten() {
     let p = Profile::v19();
     let f = frame(&[(Side::Left, 9, Vec2::new(39.5, 0.0), 0.0), (Side::Right, 1, Vec2::new(50.0, -20.0), 90.0)], Vec2::new(40.0, 5.0));
