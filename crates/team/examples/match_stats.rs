@@ -29,6 +29,9 @@ struct Stats {
     /// Retention of kicks made in the attacking third.
     final_third: [u32; 2],
     final_third_kept: [u32; 2],
+    /// Tackle commands per side, and those that won the ball.
+    tackles: [u32; 2],
+    tackles_won: [u32; 2],
 }
 
 impl EventSink for Stats {
@@ -63,6 +66,10 @@ impl EventSink for Stats {
         }
         match *e {
             Event::Goal { side } => self.goals[side.index()] += 1,
+            Event::Tackle { player, success, .. } => {
+                self.tackles[player.side.index()] += 1;
+                self.tackles_won[player.side.index()] += u32::from(success);
+            }
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
             Event::Kick { player, .. } => {
                 self.kicks[player.side.index()] += 1;
@@ -154,6 +161,10 @@ fn main() {
     let mut detected_total = [0u32; 2];
     let mut kicks_total = [0u32; 2];
     let mut outcomes = [0u32; 4];
+    // Shots by the ball's distance to the attacked goal (5 m bins) and its |y|.
+    let mut shot_dist = [0u32; 8];
+    let mut shot_abs_y = 0.0;
+    let mut tackles = [0u32; 2];
     for m in 0..n {
         let seed = seed0 + m;
         let mut world = World::new(profile.clone(), seed).expect("profile");
@@ -194,6 +205,10 @@ fn main() {
                 if t.stats().shots > shots_seen[t.side().index()] {
                     shots_seen[t.side().index()] = t.stats().shots;
                     stats.pending_shot = Some((t.side().index(), false));
+                    let b = world.ball.pos;
+                    let d = b.dist(goalmine_core::Vec2::new(t.side().sign() * goalmine_core::pitch::HALF_LENGTH, 0.0));
+                    shot_dist[((d / 5.0) as usize).min(7)] += 1;
+                    shot_abs_y += b.y.abs();
                 }
             }
             step(&mut world, &commands, &mut stats);
@@ -238,6 +253,8 @@ fn main() {
             kicks_total[i] += stats.kicks[i];
             total.goals[i] += world.score[i];
             total.catches[i] += stats.catches[i];
+            tackles[i] += stats.tackles[i];
+            total.tackles_won[i] += stats.tackles_won[i];
             shots[i] += s[i];
         }
         for (total, o) in outcomes.iter_mut().zip(stats.outcomes) {
@@ -270,6 +287,23 @@ fn main() {
         outcomes[1] as f64 / nf,
         outcomes[2] as f64 / nf,
         outcomes[3] as f64 / nf
+    );
+    let all: u32 = shot_dist.iter().sum();
+    let share = |a: usize, b: usize| shot_dist[a..b].iter().sum::<u32>() as f64 / f64::from(all.max(1));
+    println!(
+        "shots by distance: <15 m {:.2}, 15-20 m {:.2}, 20-25 m {:.2}, >= 25 m {:.2}; mean |y| of the ball {:.1} m",
+        share(0, 3),
+        share(3, 4),
+        share(4, 5),
+        share(5, 8),
+        shot_abs_y / f64::from(all.max(1))
+    );
+    println!(
+        "tackles/match {:.1} ({:.1}-{:.1}), won {:.1}",
+        f64::from(tackles[0] + tackles[1]) / nf,
+        f64::from(tackles[0]) / nf,
+        f64::from(tackles[1]) / nf,
+        f64::from(total.tackles_won[0] + total.tackles_won[1]) / nf
     );
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();

@@ -39,6 +39,9 @@ impl Team {
         if self.sit.mate_kickable[k] && !self.barred(k) {
             return self.with_ball(obs, k);
         }
+        if let Some(t) = self.tackle(obs, k) {
+            return Some(t);
+        }
         let mate_in_control = (1..11).any(|j| j != k && self.sit.mate_kickable[j] && !self.barred(j));
         if !mate_in_control && self.chaser() == Some(k) {
             return self.chase(obs, k);
@@ -227,6 +230,14 @@ impl Team {
     /// A hard kick upfield, away from opponents.
     pub(crate) fn clear(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         self.stats.clears += 1;
+        let target = self.sit.ball + Vec2::polar(30.0, self.clear_direction());
+        let sp = &obs.profile.server;
+        self.kick_cmd(obs, k, target, sp.ball_speed_max, false, true).map(|c| c.0)
+    }
+
+    /// The direction (rad, own coordinates) of a clearance from the ball:
+    /// upfield, where the opponents leave the widest gap.
+    pub(crate) fn clear_direction(&self) -> f64 {
         let s = &self.sit;
         let ball = s.ball;
         let mut best = (f64::MIN, 0.0);
@@ -251,9 +262,7 @@ impl Team {
                 best = (score, dir);
             }
         }
-        let target = ball + Vec2::polar(30.0, best.1);
-        let sp = &obs.profile.server;
-        self.kick_cmd(obs, k, target, sp.ball_speed_max, false, true).map(|c| c.0)
+        best.1
     }
 
     /// The best dribble direction (rad), its score, and the clearance (m)

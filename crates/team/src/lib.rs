@@ -31,6 +31,7 @@ mod preset;
 pub mod reach;
 mod setplay;
 mod situation;
+mod tackle;
 mod team;
 
 pub use policy::{NaivePolicy, PolicyError, ReachPolicy, ShootPolicy, ShotPlan};
