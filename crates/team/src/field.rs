@@ -34,6 +34,23 @@ pub(crate) struct PassRules {
 const OWN_GOAL: Vec2 = Vec2::new(-pitch::HALF_LENGTH, 0.0);
 const OPP_GOAL: Vec2 = Vec2::new(pitch::HALF_LENGTH, 0.0);
 
+/// Distance to the goal (m) within which a place gains value for being
+/// close to the goal, not only for being far upfield.
+const SHOOTING_ZONE: f64 = 22.0;
+
+/// Attackers are marked man to man only this close to our goal (x, own
+/// coordinates: the last 22.5 m); farther out the defence holds its zones
+/// and presses the ball, as real defences do.
+const MARK_ZONE_X: f64 = -30.0;
+
+/// How much a place is worth to the attack (m of progress): how far upfield,
+/// plus, near the goal, how close to it. A cross from the wing into the box
+/// or a dribble from the byline towards the goal is progress, though it
+/// gains no x.
+pub(crate) fn attack_value(p: Vec2) -> f64 {
+    p.x + 1.5 * (SHOOTING_ZONE - p.dist(OPP_GOAL)).max(0.0)
+}
+
 impl Team {
     pub(crate) fn field_play_on(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         if self.sit.mate_kickable[k] && !self.barred(k) {
@@ -96,6 +113,18 @@ impl Team {
         if attacking && formation::role(unum) == Role::Forward {
             // Make the run: up to the offside line, into the space off the ball.
             target.x = target.x.max((s.offside_line - 1.0).min(s.seen_ball.x + 18.0));
+            if s.seen_ball.x > 25.0 {
+                // The ball near the box: the centre forward attacks the near
+                // post, the winger away from the ball the far post, the one on
+                // the ball's side offers a pass wide of the carrier.
+                let side = if s.seen_ball.y >= 0.0 { 1.0 } else { -1.0 };
+                let (x, y) = match unum {
+                    10 => (44.0, 3.0 * side),
+                    _ if target.y * side < 0.0 => (42.0, -7.0 * side),
+                    _ => (target.x, target.y),
+                };
+                target = Vec2::new(x.min(s.offside_line - 0.8), y);
+            }
             urgent = true;
         }
         let me = s.pl[k];
@@ -145,7 +174,7 @@ impl Team {
             let zone = if formation::role(j as u8 + 1) == Role::Defender { 13.0 } else { 9.0 };
             let mut best: Option<(usize, f64)> = None;
             for (o, opp) in s.pl.iter().enumerate().skip(11) {
-                if taken[o] || !opp.enabled || opp.goalie || opp.pos.x > 5.0 {
+                if taken[o] || !opp.enabled || opp.goalie || opp.pos.x > MARK_ZONE_X {
                     continue;
                 }
                 let d = opp.pos.dist(home);
@@ -182,7 +211,6 @@ impl Team {
         let rules = PassRules { margin: self.skill.pass_margin, offside: true, min_x: -pitch::HALF_LENGTH, allow_two: press > 4.0 };
         let pass = self.best_pass(obs, k, rules);
         let (dribble_dir, dribble_score, clearance) = self.best_dribble(k);
-        let _ = clearance;
         let ball = self.sit.ball;
         let danger = ball.x < -30.0 && ball.y.abs() < 25.0;
         if let Some(p) = pass {
@@ -191,8 +219,17 @@ impl Team {
                 return self.kick_cmd(obs, k, p.target, p.speed, rules.allow_two, true).map(|c| c.0);
             }
         }
-        if press < 2.5 && (danger || clearance < 2.0) {
+        // Clear under pressure at the back; upfield a hoofed ball is a ball
+        // given away, so there the carrier passes at a risk or shields it.
+        if press < 2.5 && (danger || (clearance < 2.0 && ball.x < 0.0)) {
             return self.clear(obs, k);
+        }
+        if press < 2.5 && clearance < 2.0 {
+            let risky = PassRules { margin: self.skill.pass_margin - 1.5, ..rules };
+            if let Some(p) = self.best_pass(obs, k, risky) {
+                self.stats.passes += 1;
+                return self.kick_cmd(obs, k, p.target, p.speed, false, true).map(|c| c.0);
+            }
         }
         self.dribble(obs, k, dribble_dir, press)
     }
@@ -285,7 +322,7 @@ impl Team {
                 .filter(|o| o.enabled)
                 .map(|o| o.pos.dist(near).min(o.pos.dist(far)))
                 .fold(10.0_f64, f64::min);
-            let score = 0.6 * (far.x - me.x) + 0.5 * clearance.min(6.0) - 0.3 * off.abs();
+            let score = 0.6 * (attack_value(far) - attack_value(me)) + 0.5 * clearance.min(6.0) - 0.3 * off.abs();
             if score > best.1 {
                 best = (dir, score, clearance);
             }
@@ -317,9 +354,13 @@ impl Team {
                 if (lead > 0.0 && role == Role::Defender) || (lead > 5.0 && role != Role::Forward) {
                     continue;
                 }
+                // Ahead of the receiver: upfield, or near the goal, towards it
+                // (a through ball into the box, a cross to the far post).
+                let ahead = if mate.pos.x > 30.0 { (OPP_GOAL - mate.pos) / OPP_GOAL.dist(mate.pos).max(1.0) } else { Vec2::new(1.0, 0.0) };
+                let lead_to = mate.pos + ahead * lead;
                 let recv = Vec2::new(
-                    (mate.pos.x + lead).clamp(-pitch::HALF_LENGTH + 2.0, pitch::HALF_LENGTH - 2.0),
-                    mate.pos.y.clamp(-pitch::HALF_WIDTH + 1.5, pitch::HALF_WIDTH - 1.5),
+                    lead_to.x.clamp(-pitch::HALF_LENGTH + 2.0, pitch::HALF_LENGTH - 2.0),
+                    lead_to.y.clamp(-pitch::HALF_WIDTH + 1.5, pitch::HALF_WIDTH - 1.5),
                 );
                 if recv.x < rules.min_x {
                     continue;
@@ -343,10 +384,12 @@ impl Team {
                 }
                 let n = model.ball_path(ball, e * speed, Vec2::new(pitch::HALF_LENGTH, pitch::HALF_WIDTH), &mut path);
                 let Some(safety) = pass_safety(model, s, &path[..n], j, delay) else { continue };
-                if safety < rules.margin {
+                // A ball into the shooting zone is worth a risk.
+                let margin = if recv.dist(OPP_GOAL) < SHOOTING_ZONE { rules.margin - 1.0 } else { rules.margin };
+                if safety < margin {
                     continue;
                 }
-                let mut score = 0.8 * (recv.x - ball.x) + 0.6 * safety.min(5.0) + 0.1 * recv.x;
+                let mut score = 0.8 * (attack_value(recv) - attack_value(ball)) + 0.6 * safety.min(5.0) + 0.1 * recv.x;
                 if recv.x < -36.0 && recv.y.abs() < 20.0 {
                     score -= 25.0;
                 }

@@ -166,9 +166,9 @@ pub fn presets() -> Vec<Preset> {
         ),
         p(
             "mid",
-            "the reference team: small kick noise, safe passes, a good goalie; naive shots from 28 m",
+            "the reference team: small kick noise, safe passes, a good goalie; naive shots from 20 m",
             Skill::mid(),
-            PolicySpec::Naive { max_distance: 28.0 },
+            PolicySpec::Naive { max_distance: 22.0 },
         ),
         p(
             "mid_reach",
