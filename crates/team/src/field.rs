@@ -94,7 +94,7 @@ impl Team {
     fn position_in_play(&mut self, obs: &Observation<'_>, k: usize, attacking: bool) -> Option<BodyCommand> {
         let unum = k as u8 + 1;
         let s = &self.sit;
-        let mut target = formation::home(unum, s.seen_ball, s.offside_line, attacking || s.our_t + 1 < s.opp_t);
+        let mut target = formation::home(unum, s.seen_ball, s.offside_line, attacking || s.our_t <= s.opp_t);
         let defending = !attacking && s.opp_t < s.our_t;
         let mut urgent = false;
         if defending {

@@ -51,8 +51,8 @@ pub fn home(unum: u8, ball: Vec2, offside_line: f64, attacking: bool) -> Vec2 {
     };
     let push = match (attacking, role(unum)) {
         (false, _) | (true, Role::Goalie) => 0.0,
-        (true, Role::Defender) => 6.0,
-        (true, Role::Midfielder) => 10.0,
+        (true, Role::Defender) => 14.0,
+        (true, Role::Midfielder) => 19.0,
         (true, Role::Forward) => 16.0,
     };
     let mut x = (bx + push + shift * ball_x).clamp(lo, hi + push * 0.5);

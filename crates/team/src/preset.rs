@@ -127,7 +127,7 @@ pub fn presets() -> Vec<Preset> {
     vec![
         p(
             "novice",
-            "hesitant, wild kicks, risky passes, a timid goalie; shoots on sight from 30 m",
+            "hesitant, wild kicks, risky passes, a timid goalie; shoots on sight from 24 m",
             Skill {
                 decision_noise_deg: 12.0,
                 reaction_cycles: 1,
@@ -136,11 +136,11 @@ pub fn presets() -> Vec<Preset> {
                 goalie_skill: 0.3,
                 stamina_threshold: 0.1,
             },
-            PolicySpec::Naive { max_distance: 30.0 },
+            PolicySpec::Naive { max_distance: 24.0 },
         ),
         p(
             "weak",
-            "loose kicks, some hesitation, careless stamina; naive shots from 27 m",
+            "loose kicks, some hesitation, careless stamina; naive shots from 22 m",
             Skill {
                 decision_noise_deg: 7.0,
                 reaction_cycles: 1,
@@ -149,11 +149,11 @@ pub fn presets() -> Vec<Preset> {
                 goalie_skill: 0.45,
                 stamina_threshold: 0.2,
             },
-            PolicySpec::Naive { max_distance: 27.0 },
+            PolicySpec::Naive { max_distance: 22.0 },
         ),
         p(
             "club",
-            "a tidy amateur side: some kick noise, fair passing; naive shots from 26 m",
+            "a tidy amateur side: some kick noise, fair passing; naive shots from 20 m",
             Skill {
                 decision_noise_deg: 5.0,
                 reaction_cycles: 1,
@@ -162,23 +162,23 @@ pub fn presets() -> Vec<Preset> {
                 goalie_skill: 0.55,
                 stamina_threshold: 0.3,
             },
-            PolicySpec::Naive { max_distance: 26.0 },
+            PolicySpec::Naive { max_distance: 20.0 },
         ),
         p(
             "mid",
-            "the reference team: small kick noise, safe passes, a good goalie; naive shots from 20 m",
+            "the reference team: small kick noise, safe passes, a good goalie; naive shots from 18 m",
             Skill::mid(),
-            PolicySpec::Naive { max_distance: 22.0 },
+            PolicySpec::Naive { max_distance: 18.0 },
         ),
         p(
             "mid_reach",
-            "the mid team's skills with the reach shoot policy (HELIOS-style, 9 targets, 25 m)",
+            "the mid team's skills with the reach shoot policy (HELIOS-style, 9 targets, 24 m)",
             Skill::mid(),
-            PolicySpec::Reach { targets: 9, max_distance: 25.0, safety: -3.0 },
+            PolicySpec::Reach { targets: 9, max_distance: 24.0, safety: -2.0 },
         ),
         p(
             "strong",
-            "quick and precise, patient passing, a sharp goalie; reach shots from 27 m",
+            "quick and precise, patient passing, a sharp goalie; reach shots from 25 m",
             Skill {
                 decision_noise_deg: 2.0,
                 reaction_cycles: 0,
@@ -187,20 +187,20 @@ pub fn presets() -> Vec<Preset> {
                 goalie_skill: 0.8,
                 stamina_threshold: 0.45,
             },
-            PolicySpec::Reach { targets: 11, max_distance: 27.0, safety: -2.5 },
+            PolicySpec::Reach { targets: 11, max_distance: 25.0, safety: -1.5 },
         ),
         p(
             "elite",
-            "no hesitation, near-exact kicks, the best goalie, saves stamina; reach shots from 28 m",
+            "no hesitation, near-exact kicks, the best goalie, saves stamina; reach shots from 25 m",
             Skill {
                 decision_noise_deg: 1.0,
                 reaction_cycles: 0,
                 hesitation: 0.0,
-                pass_margin: 2.5,
+                pass_margin: 1.5,
                 goalie_skill: 0.95,
                 stamina_threshold: 0.5,
             },
-            PolicySpec::Reach { targets: 15, max_distance: 28.0, safety: -2.0 },
+            PolicySpec::Reach { targets: 15, max_distance: 25.0, safety: -1.0 },
         ),
     ]
 }
