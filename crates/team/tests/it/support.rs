@@ -40,6 +40,8 @@ pub struct Tally {
     pub goals: [u32; 2],
     pub catches: [u32; 2],
     pub kicks: [u32; 2],
+    /// Tackle commands that won the ball, per side.
+    pub tackles: [u32; 2],
     pub modes: Vec<PlayMode>,
 }
 
@@ -55,6 +57,7 @@ impl EventSink for Tally {
             Event::Goal { side } => self.goals[side.index()] += 1,
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
             Event::Kick { player, .. } => self.kicks[player.side.index()] += 1,
+            Event::Tackle { player, success: true, .. } => self.tackles[player.side.index()] += 1,
             Event::Referee(RefereeCall::PlayMode(m, _)) => self.modes.push(m),
             _ => {}
         }
