@@ -64,14 +64,17 @@ fn mid_against_mid_looks_like_soccer() {
     let kick_ins = sum(&|r| r.stats[0].kick_ins + r.stats[1].kick_ins);
     let corners = sum(&|r| r.stats[0].corner_kicks + r.stats[1].corner_kicks);
     let goal_kicks = sum(&|r| r.stats[0].goal_kicks + r.stats[1].goal_kicks);
-    println!("{n} matches: {goals:.2} goals, {shots:.2} shots per match; {catches} catches, {kick_ins} kick-ins, {corners} corners, {goal_kicks} goal kicks");
-    // Real helios-base matches score 5.6 goals a match (the 9 shared real logs, `goalmine compare`).
-    // The goalies save long shots as real goalies do (`goalmine bench goalie`) and the base team's
-    // attack seldom reaches the box, so mid vs mid scores about 0.5 a match: far from real, which
-    // `goalmine compare` reports; this bound only guards against a world where nobody scores.
-    assert!((0.3..=6.0).contains(&goals), "mean goals per match {goals}");
-    assert!((6.0..=25.0).contains(&shots), "mean shots per match {shots}");
-    assert!(catches > 0.0, "the goalies catch some shots");
+    let tackles = sum(&|r| r.stats[0].tackles + r.stats[1].tackles) / n;
+    println!(
+        "{n} matches: {goals:.2} goals, {shots:.2} shots, {:.2} catches, {tackles:.1} tackles per match; {kick_ins} kick-ins, {corners} corners, {goal_kicks} goal kicks",
+        catches / n
+    );
+    // Real helios-base matches: 6.5 goals, ~17 shots, ~5 catches and ~40 tackles a match (the
+    // shared real logs, `goalmine compare`). The bounds are the release's acceptance figures.
+    assert!((3.0..=7.0).contains(&goals), "mean goals per match {goals}");
+    assert!((10.0..=25.0).contains(&shots), "mean shots per match {shots}");
+    assert!((3.0..=8.0).contains(&(catches / n)), "mean goalie catches per match {}", catches / n);
+    assert!(tackles >= 15.0, "mean tackles per match {tackles}");
     assert!(kick_ins > 0.0 && corners > 0.0 && goal_kicks > 0.0, "restarts happen");
     for (r, stuck) in &played {
         assert!(stuck.longest_ball_run < 300, "match {}: the ball sat still for {} play_on cycles", r.spec.index, stuck.longest_ball_run);
