@@ -3,18 +3,14 @@
 
 use crate::detach;
 use crate::error::Error;
-use goalmine_core::{BodyCommand, Profile};
-use goalmine_engine::lab;
-use goalmine_log::{read_rcl_with, LogError, RcgReader, ReadOptions, Record};
+use goalmine_core::Profile;
+use goalmine_log::LogError;
 use goalmine_mining::{
-    DetectorOptions, Provenance, ShotDetector, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
+    extract_logs, DetectorOptions, ExtractOptions, Fate, KickFate, LogShots, ShotTable, SigmaModel, FEATURES, FEATURE_NAMES, PAPER_FEATURE_NAMES,
 };
+use goalmine_play::LiveMiner;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use std::collections::HashSet;
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
 
 /// The shot variables' names, in column order.
 #[pyfunction]
@@ -32,124 +28,6 @@ pub fn paper_feature_names() -> Vec<&'static str> {
 #[pyfunction]
 pub fn feature_table() -> Vec<(&'static str, &'static str, &'static str, bool)> {
     FEATURES.iter().map(|f| (f.name, f.unit, f.doc, f.paper)).collect()
-}
-
-/// What one log gave.
-struct FileResult {
-    path: String,
-    shots: ShotTable,
-    blocked: ShotTable,
-    frames: u64,
-    goals: u32,
-    warnings: Vec<String>,
-    error: Option<String>,
-    profile: String,
-    /// The command log beside the game log, if any, and how many detected
-    /// kicks (shots and blocked) it confirms: a `(kick ...)` or `(tackle ...)`
-    /// by the kicker at the kick cycle (+-1).
-    rcl: Option<String>,
-    rcl_confirmed: usize,
-}
-
-/// `20261213191635-HELIOS_A_3-vs-HELIOS_B_3` for `.../20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz`.
-fn match_id(path: &str) -> String {
-    let name = Path::new(path).file_name().map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned());
-    let name = name.strip_suffix(".gz").unwrap_or(&name);
-    name.strip_suffix(".rcg").unwrap_or(name).to_string()
-}
-
-/// Kok's sigma for a log's profile: Kok's fit, or the engine's one refit
-/// (`lab::refit_kok_sigma`, measured once per profile per process and shared
-/// with the teams' `refit` shoot policies).
-fn sigma_for(profile: &Profile, refit: bool) -> SigmaModel {
-    if !refit {
-        return SigmaModel::KOK;
-    }
-    let (a, d_max) = lab::refit_kok_sigma(profile);
-    SigmaModel { a, d_max }
-}
-
-fn extract_one(path: &str, opts: DetectorOptions, lenient: bool, refit: bool) -> Result<FileResult, LogError> {
-    let mut reader = RcgReader::open(path, ReadOptions { lenient, ..ReadOptions::default() })?;
-    let mut det: Option<ShotDetector> = None;
-    let mut teams: [Option<String>; 2] = [None, None];
-    let mut goals = 0;
-    let mut last_mode = goalmine_core::PlayMode::BeforeKickOff;
-    while let Some(rec) = reader.next() {
-        match rec? {
-            Record::Show(f) => {
-                let d = det.get_or_insert_with(|| {
-                    let h = reader.header();
-                    let profile = h.profile();
-                    let opts = DetectorOptions { sigma: sigma_for(&profile, refit), ..opts };
-                    ShotDetector::new(&profile, opts).with_player_types(h.player_types.clone())
-                });
-                if f.play_mode != last_mode && f.play_mode.is_goal() {
-                    goals += 1;
-                }
-                last_mode = f.play_mode;
-                d.push_owned(f);
-            }
-            Record::Team(t) => {
-                for (slot, name) in teams.iter_mut().zip(t.names) {
-                    if name.is_some() {
-                        *slot = name;
-                    }
-                }
-            }
-            _ => {}
-        }
-    }
-    let warnings = reader.warnings().iter().map(|w| w.to_string()).collect();
-    let (frames, profile, found) = match det {
-        Some(d) => (d.frames_seen(), d.profile().name.clone(), d.finish()),
-        None => (0, reader.header().profile().name, Default::default()),
-    };
-    let from = Provenance {
-        source: path.to_string(),
-        match_id: match_id(path),
-        left_team: teams[0].clone().unwrap_or_default(),
-        right_team: teams[1].clone().unwrap_or_default(),
-        profile: profile.clone(),
-    };
-    let mut shots = ShotTable::new();
-    shots.extend(&found.shots, &from);
-    let mut blocked = ShotTable::new();
-    blocked.extend(&found.blocked, &from);
-    let (rcl, rcl_confirmed) = confirm_with_rcl(path, &[&shots, &blocked]);
-    Ok(FileResult { path: path.to_string(), shots, blocked, frames, goals, warnings, error: None, profile, rcl, rcl_confirmed })
-}
-
-/// `x.rcg.gz` -> `x.rcl.gz` (or `x.rcl`), when it exists.
-fn rcl_beside(path: &str) -> Option<std::path::PathBuf> {
-    let p = Path::new(path);
-    let name = p.file_name()?.to_string_lossy().into_owned();
-    let stem = name.strip_suffix(".gz").unwrap_or(&name).strip_suffix(".rcg")?;
-    [format!("{stem}.rcl.gz"), format!("{stem}.rcl")].into_iter().map(|n| p.with_file_name(n)).find(|c| c.is_file())
-}
-
-/// Reads the rcl beside a log (leniently; a broken rcl confirms nothing)
-/// and counts the detected kicks it has a kick or tackle command for.
-fn confirm_with_rcl(path: &str, tables: &[&ShotTable]) -> (Option<String>, usize) {
-    let Some(rcl_path) = rcl_beside(path) else { return (None, 0) };
-    let Ok(rcl) = read_rcl_with(&rcl_path, ReadOptions::lenient()) else { return (Some(rcl_path.display().to_string()), 0) };
-    let mut kicks: HashSet<(u32, &str, u8)> = HashSet::new();
-    for e in &rcl.entries {
-        if let Some((team, unum, BodyCommand::Kick { .. } | BodyCommand::Tackle { .. })) = e.body_command() {
-            kicks.insert((e.time, team, unum));
-        }
-    }
-    let mut confirmed = 0;
-    for t in tables {
-        for i in 0..t.len() {
-            let team = if t.side[i] == "l" { &t.left_team[i] } else { &t.right_team[i] };
-            let unum = t.shooter_unum[i] as u8;
-            let c = t.cycle[i].max(0) as u32;
-            let found = [c, c.saturating_sub(1), c + 1].iter().any(|&tc| kicks.contains(&(tc, team.as_str(), unum)));
-            confirmed += usize::from(found);
-        }
-    }
-    (Some(rcl_path.display().to_string()), confirmed)
 }
 
 /// A [`ShotTable`] as `{column: list}` in the dataset's names, what
@@ -216,70 +94,51 @@ pub fn extract_files<'py>(
     if !min_goal_line_speed.is_finite() {
         return Err(Error::Choice { arg: "min_goal_line_speed", found: min_goal_line_speed.to_string(), expected: &["a finite number (0: off)"] }.into());
     }
-    let opts = DetectorOptions { margin, min_kick_speed, min_goal_line_speed, ..DetectorOptions::default() };
-    let total = paths.len();
-    let workers = if workers == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { workers }.clamp(1, total.max(1));
-    let results = detach::run(py, move || -> Result<Vec<FileResult>, Error> {
-        let next = AtomicUsize::new(0);
-        let (tx, rx) = mpsc::channel::<(usize, FileResult)>();
-        let mut out: Vec<Option<FileResult>> = (0..total).map(|_| None).collect();
-        std::thread::scope(|s| {
-            for _ in 0..workers {
-                let tx = tx.clone();
-                let (next, paths) = (&next, &paths);
-                s.spawn(move || loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(path) = paths.get(i) else { break };
-                    let r = extract_one(path, opts, lenient, refit).unwrap_or_else(|e| FileResult {
-                        path: path.clone(),
-                        shots: ShotTable::new(),
-                        blocked: ShotTable::new(),
-                        frames: 0,
-                        goals: 0,
-                        warnings: vec![],
-                        error: Some(e.to_string()),
-                        profile: String::new(),
-                        rcl: None,
-                        rcl_confirmed: 0,
-                    });
-                    if tx.send((i, r)).is_err() {
-                        break;
-                    }
+    let detector = DetectorOptions { margin, min_kick_speed, min_goal_line_speed, ..DetectorOptions::default() };
+    let paths_in = paths.clone();
+    let workers = if workers == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { workers };
+    let results = detach::run(py, move || -> Result<Vec<Result<LogShots, LogError>>, Error> {
+        // Kok's fit, or the engine's one kick-noise fit (shared with the teams' `refit` policies).
+        let sigma = move |p: &Profile| if refit { goalmine_team::refit_sigma(p) } else { SigmaModel::KOK };
+        let opts = ExtractOptions { detector, lenient, sigma: &sigma };
+        let mut report = |done: usize, total: usize, path: &str| {
+            if let Some(cb) = &progress {
+                // Progress is cosmetic: a failing callback must not stop the extraction.
+                Python::attach(|py| {
+                    let _ = cb.call1(py, (done, total, path));
                 });
             }
-            drop(tx);
-            for (done, (i, r)) in rx.iter().enumerate() {
-                if let Some(cb) = &progress {
-                    let path = r.path.clone();
-                    // Progress is cosmetic: a failing callback must not stop the extraction.
-                    Python::attach(|py| {
-                        let _ = cb.call1(py, (done + 1, total, path));
-                    });
-                }
-                out[i] = Some(r);
-            }
-        });
-        Ok(out.into_iter().flatten().collect())
+        };
+        Ok(extract_logs(&paths_in, &opts, workers, &mut report))
     })?;
     let mut shots = ShotTable::new();
     let mut blocked = ShotTable::new();
     let files = PyList::empty(py);
-    for r in results {
+    for (path, r) in paths.iter().zip(results) {
         let d = PyDict::new(py);
-        d.set_item("path", &r.path)?;
-        d.set_item("shots", r.shots.len())?;
-        d.set_item("goals_in_shots", r.shots.goal.iter().filter(|&&g| g == 1).count())?;
-        d.set_item("blocked", r.blocked.len())?;
-        d.set_item("frames", r.frames)?;
-        d.set_item("goals", r.goals)?;
-        d.set_item("profile", &r.profile)?;
-        d.set_item("warnings", &r.warnings)?;
-        d.set_item("error", &r.error)?;
-        d.set_item("rcl", &r.rcl)?;
-        d.set_item("rcl_confirmed", r.rcl_confirmed)?;
+        d.set_item("path", path)?;
+        let empty = ShotTable::new();
+        let (found, error) = match &r {
+            Ok(found) => (Some(found), None),
+            Err(e) => (None, Some(e.to_string())),
+        };
+        let (shots_of, blocked_of) = found.map_or((&empty, &empty), |f| (&f.shots, &f.blocked));
+        let rcl = found.and_then(|f| f.rcl.as_ref());
+        d.set_item("shots", shots_of.len())?;
+        d.set_item("goals_in_shots", shots_of.goal.iter().filter(|&&g| g == 1).count())?;
+        d.set_item("blocked", blocked_of.len())?;
+        d.set_item("frames", found.map_or(0, |f| f.frames))?;
+        d.set_item("goals", found.map_or(0, |f| f.goals))?;
+        d.set_item("profile", found.map_or("", |f| f.profile.as_str()))?;
+        d.set_item("warnings", found.map_or(&[][..], |f| f.warnings.as_slice()))?;
+        d.set_item("error", error)?;
+        d.set_item("rcl", rcl.map(|c| c.path.display().to_string()))?;
+        d.set_item("rcl_confirmed", rcl.map_or(0, |c| c.confirmed))?;
+        if let Ok(found) = r {
+            shots.append(found.shots);
+            blocked.append(found.blocked);
+        }
         files.append(d)?;
-        shots.append(r.shots);
-        blocked.append(r.blocked);
     }
     let d = PyDict::new(py);
     d.set_item("shots", shot_table_dict(py, &shots)?)?;
@@ -288,127 +147,13 @@ pub fn extract_files<'py>(
     Ok(d)
 }
 
-// -- live shot mining in tournaments ----------------------------------------------------------
-
-/// Player state bits that mean a touch of the ball (or a try at one), kept
-/// in the live touch log for the detection-quality check.
-const TOUCH_BITS: u32 = goalmine_core::state::KICK
-    | goalmine_core::state::KICK_FAULT
-    | goalmine_core::state::CATCH
-    | goalmine_core::state::CATCH_FAULT
-    | goalmine_core::state::TACKLE
-    | goalmine_core::state::TACKLE_FAULT
-    | goalmine_core::state::BALL_TO_PLAYER
-    | goalmine_core::state::PLAYER_TO_BALL;
-
-/// One match watched live: a [`ShotDetector`] fed with every frame the game
-/// log would hold, the shot intents (with the index of the frame that shows
-/// each kick), and an independent record of what happened to the ball (who
-/// touched it, play mode changes) so that the detector can be checked
-/// against the teams' intents without the frames.
-#[derive(Default)]
-pub struct LiveMiner {
-    detector: Option<ShotDetector>,
-    frames: u32,
-    last_mode: Option<goalmine_core::PlayMode>,
-    /// (frame index showing the kick, intent).
-    pub intents: Vec<(u32, goalmine_play::ShotIntent)>,
-    /// Touch log: frame index, game time, side (0 left, 1 right), unum, state bits & [`TOUCH_BITS`].
-    pub touch_seq: Vec<u32>,
-    pub touch_time: Vec<u32>,
-    pub touch_side: Vec<u8>,
-    pub touch_unum: Vec<u8>,
-    pub touch_flags: Vec<u32>,
-    /// Play mode changes: frame index, game time, mode name.
-    pub mode_seq: Vec<u32>,
-    pub mode_time: Vec<u32>,
-    pub mode_name: Vec<&'static str>,
-    pub found: goalmine_mining::Detections,
-    /// Per intent: the ball (position, velocity; global) in the frame that shows the kick.
-    pub kicked_ball: Vec<[f64; 4]>,
-    /// What the intents' shot variables need: the match's physics and types,
-    /// and the last frame (the one the shooter decided on).
-    profile: Option<goalmine_core::Profile>,
-    player_types: Vec<goalmine_core::PlayerType>,
-    last_frame: Option<goalmine_core::Frame>,
-    /// Per intent: the cycle of the frame the shooter saw (the detected
-    /// shot's `cycle`) and mining's shot variables of the planned kick
-    /// (`goalmine_play::intent_features`; NaN before the first frame).
-    pub intent_cycle: Vec<u32>,
-    pub intent_features: Vec<goalmine_mining::Features>,
-}
-
-impl LiveMiner {
-    /// Ends the stream: the detector's last kicks resolved.
-    pub fn finish(&mut self) {
-        if let Some(d) = self.detector.take() {
-            self.found = d.finish();
-        }
-    }
-}
-
-impl goalmine_play::MatchObserver for LiveMiner {
-    fn start(&mut self, start: &goalmine_play::MatchStart<'_>) {
-        self.detector = Some(ShotDetector::new(start.profile, DetectorOptions::default()).with_player_types(start.player_types.to_vec()));
-        self.profile = Some(start.profile.clone());
-        self.player_types = start.player_types.to_vec();
-    }
-
-    fn frame(&mut self, frame: &goalmine_core::Frame) {
-        let seq = self.frames;
-        self.frames += 1;
-        if let Some(d) = self.detector.as_mut() {
-            d.push(frame);
-        }
-        if self.last_mode != Some(frame.play_mode) {
-            self.last_mode = Some(frame.play_mode);
-            self.mode_seq.push(seq);
-            self.mode_time.push(frame.time);
-            self.mode_name.push(frame.play_mode.name());
-        }
-        // The intents reported just before this frame are shown kicked in it.
-        while self.kicked_ball.len() < self.intents.len() && self.intents[self.kicked_ball.len()].0 <= seq {
-            let b = &frame.ball;
-            self.kicked_ball.push([b.pos.x, b.pos.y, b.vel.x, b.vel.y]);
-        }
-        for p in &frame.players {
-            let bits = p.state & TOUCH_BITS;
-            if bits != 0 && p.is_enabled() {
-                self.touch_seq.push(seq);
-                self.touch_time.push(frame.time);
-                self.touch_side.push(p.side.index() as u8);
-                self.touch_unum.push(p.unum);
-                self.touch_flags.push(bits);
-            }
-        }
-        match self.last_frame.as_mut() {
-            Some(last) => last.clone_from(frame),
-            None => self.last_frame = Some(frame.clone()),
-        }
-    }
-
-    fn intent(&mut self, intent: &goalmine_play::ShotIntent) {
-        // Reported before the frame that shows the kick: that frame's index is `frames`.
-        self.intents.push((self.frames, *intent));
-        // The detector computes a kick's variables in the frame before the
-        // one showing it, with the sigma of its (default) options: the same here.
-        let (cycle, features) = match (&self.last_frame, &self.profile) {
-            (Some(seen), Some(profile)) => {
-                (seen.time, goalmine_play::intent_features(seen, intent, profile, &self.player_types, DetectorOptions::default().sigma))
-            }
-            _ => (intent.time, [f64::NAN; goalmine_mining::N_FEATURES]),
-        };
-        self.intent_cycle.push(cycle);
-        self.intent_features.push(features);
-    }
-}
-
 /// The live record of one match as Python objects: `intents` (columns, with
-/// `seq`, the index of the frame showing the kick), `touches` and `modes`
-/// (columns), and `frames`; `intent_features` (columns `match`, `cycle`,
-/// `side`, `shooter_unum` and every shot variable: the planned kick's, one
-/// row per intent, to join to the detected shots by match, cycle, side and
-/// shooter).
+/// `seq`, the index of the frame showing the kick), `fates` (one row per
+/// intent: the detector's judgement of what became of its kick, see
+/// `goalmine_mining::KickFate`), `intent_features` (columns `match`,
+/// `cycle`, `side`, `shooter_unum` and every shot variable: the planned
+/// kick's, one row per intent, to join to the detected shots by match,
+/// cycle, side and shooter), and `frames`.
 pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let i = PyDict::new(py);
@@ -420,12 +165,23 @@ pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyR
     i.set_item("target_x", m.intents.iter().map(|(_, x)| x.target.x).collect::<Vec<_>>())?;
     i.set_item("target_y", m.intents.iter().map(|(_, x)| x.target.y).collect::<Vec<_>>())?;
     i.set_item("speed", m.intents.iter().map(|(_, x)| x.speed).collect::<Vec<_>>())?;
-    let ball = |k: usize| -> Vec<f64> { (0..m.intents.len()).map(|j| m.kicked_ball.get(j).map_or(f64::NAN, |b| b[k])).collect() };
-    i.set_item("ball_x", ball(0))?;
-    i.set_item("ball_y", ball(1))?;
-    i.set_item("ball_vx", ball(2))?;
-    i.set_item("ball_vy", ball(3))?;
     d.set_item("intents", i)?;
+    let fates = &m.found.fates;
+    let k = PyDict::new(py);
+    k.set_item("fate", fates.iter().map(|k| k.fate.name()).collect::<Vec<_>>())?;
+    k.set_item("shot", fates.iter().map(|k| k.fate.is_shot()).collect::<Vec<_>>())?;
+    let touch = |k: &KickFate| match k.fate {
+        Fate::Ended { touch: Some(t), .. } => t.kind.name(),
+        _ => "",
+    };
+    k.set_item("touch", fates.iter().map(touch).collect::<Vec<_>>())?;
+    k.set_item("kick_seq", fates.iter().map(|k| k.kick_frame).collect::<Vec<_>>())?;
+    k.set_item("fate_seq", fates.iter().map(|k| k.fate_frame).collect::<Vec<_>>())?;
+    k.set_item("path_y", fates.iter().map(|k| k.path_y).collect::<Vec<_>>())?;
+    k.set_item("line_speed", fates.iter().map(|k| k.goal_line_speed).collect::<Vec<_>>())?;
+    k.set_item("within_margin", fates.iter().map(|k| k.within_margin).collect::<Vec<_>>())?;
+    k.set_item("goal_directed", fates.iter().map(|k| k.goal_directed).collect::<Vec<_>>())?;
+    d.set_item("fates", k)?;
     let f = PyDict::new(py);
     f.set_item("match", vec![match_index; m.intent_features.len()])?;
     f.set_item("cycle", &m.intent_cycle)?;
@@ -435,18 +191,6 @@ pub fn live_dict<'py>(py: Python<'py>, m: &LiveMiner, match_index: usize) -> PyR
         f.set_item(*name, m.intent_features.iter().map(|x| x[k]).collect::<Vec<_>>())?;
     }
     d.set_item("intent_features", f)?;
-    let t = PyDict::new(py);
-    t.set_item("seq", &m.touch_seq)?;
-    t.set_item("time", &m.touch_time)?;
-    t.set_item("side", m.touch_side.iter().map(|&s| if s == 0 { "l" } else { "r" }).collect::<Vec<_>>())?;
-    t.set_item("unum", m.touch_unum.iter().map(|&u| u32::from(u)).collect::<Vec<_>>())?;
-    t.set_item("flags", &m.touch_flags)?;
-    d.set_item("touches", t)?;
-    let md = PyDict::new(py);
-    md.set_item("seq", &m.mode_seq)?;
-    md.set_item("time", &m.mode_time)?;
-    md.set_item("mode", &m.mode_name)?;
-    d.set_item("modes", md)?;
-    d.set_item("frames", m.frames)?;
+    d.set_item("frames", m.frames())?;
     Ok(d)
 }

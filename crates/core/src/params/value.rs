@@ -24,25 +24,69 @@ impl fmt::Display for ParamValue {
 }
 
 /// Prints a float like C++'s `operator<<` with 6 significant digits
-/// (`3`, `0.94`, `130600`, `125.096`).
+/// (`3`, `0.94`, `130600`, `125.096`, `1e-05`).
 pub fn format_float(v: f64) -> String {
+    let mut out = Vec::with_capacity(12);
+    push_float(&mut out, v);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// [`format_float`] appended to a byte buffer, without allocating (the
+/// protocol's hot path prints thousands of numbers a cycle).
+pub fn push_float(out: &mut Vec<u8>, v: f64) {
+    use std::io::Write;
     if v == 0.0 {
-        return "0".into();
+        out.push(b'0');
+        return;
     }
     if !v.is_finite() {
-        return format!("{v}");
+        let _ = write!(out, "{v}");
+        return;
     }
-    let exp = crate::math::log10(v.abs()).floor() as i32;
-    if !(-5..6).contains(&exp) {
-        let s = format!("{:.5e}", v);
-        return s;
+    let start = out.len();
+    // Fast path, one formatting: the decimal exponent by exact comparison.
+    // A rounding that carries into the next power of ten only adds a zero
+    // that the trimming removes, except at 1e6 (exponent form in C++).
+    const POW10: [f64; 10] = [1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5];
+    let a = v.abs();
+    if (1e-4..1e6).contains(&a) {
+        let k = POW10.iter().rposition(|&p| a >= p).unwrap_or(0);
+        let decimals = 9 - k;
+        let _ = write!(out, "{:.*}", decimals, v);
+        let int_digits = out[start..].iter().take_while(|&&c| c != b'.').filter(|c| c.is_ascii_digit()).count();
+        if int_digits <= 6 {
+            trim_fraction(out, start);
+            return;
+        }
+        out.truncate(start);
     }
-    let decimals = (5 - exp).max(0) as usize;
-    let s = format!("{:.*}", decimals, v);
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    // Round to 6 significant digits first: the rounding may carry into the
+    // next power of ten (999999.7 -> 1e+06), which fixes the notation.
+    let _ = write!(out, "{:.5e}", v);
+    let e_pos = out[start..].iter().position(|&c| c == b'e').map_or(out.len(), |p| start + p);
+    let exp: i32 = std::str::from_utf8(&out[e_pos + 1..]).ok().and_then(|t| t.parse().ok()).unwrap_or(0);
+    if (-4..6).contains(&exp) {
+        out.truncate(start);
+        let decimals = (5 - exp).max(0) as usize;
+        let _ = write!(out, "{:.*}", decimals, v);
+        trim_fraction(out, start);
     } else {
-        s
+        // C++ style: trimmed mantissa, `e`, sign, at least two exponent digits.
+        out.truncate(e_pos);
+        trim_fraction(out, start);
+        let _ = write!(out, "e{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs());
+    }
+}
+
+/// Drops trailing fractional zeros (and a bare point) after `start`.
+fn trim_fraction(out: &mut Vec<u8>, start: usize) {
+    if out[start..].contains(&b'.') {
+        while out.last() == Some(&b'0') {
+            out.pop();
+        }
+        if out.last() == Some(&b'.') {
+            out.pop();
+        }
     }
 }
 
@@ -172,6 +216,38 @@ pub(crate) use param_table;
 mod tests {
     use super::*;
 
+    /// The exponent-first formatting `push_float` skips in its fast path.
+    fn reference(v: f64) -> String {
+        use std::io::Write;
+        let mut out = Vec::new();
+        let _ = write!(out, "{:.5e}", v);
+        let text = String::from_utf8(out).unwrap();
+        let (_, e) = text.split_once('e').unwrap();
+        let exp: i32 = e.parse().unwrap();
+        if (-4..6).contains(&exp) {
+            let s = format!("{:.*}", (5 - exp) as usize, v);
+            if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+        } else {
+            format_float(v)
+        }
+    }
+
+    #[test]
+    fn the_fast_path_prints_what_the_exponent_first_path_prints() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for i in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let mantissa = (x >> 11) as f64 / (1u64 << 53) as f64;
+            let v = (mantissa * 10.0) * 10f64.powi((i % 13) - 6) * if i % 2 == 0 { 1.0 } else { -1.0 };
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+        }
+        for v in [9.999995, 9.9999951, 99999.95, 0.000099999996, 999999.49, 0.1, 1e-4, 123456.5, 0.30000000000000004] {
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+        }
+    }
+
     #[test]
     fn floats_print_like_rcssserver() {
         assert_eq!(format_float(3.0), "3");
@@ -180,5 +256,11 @@ mod tests {
         assert_eq!(format_float(125.0959627), "125.096");
         assert_eq!(format_float(-0.004), "-0.004");
         assert_eq!(format_float(0.00125), "0.00125");
+        assert_eq!(format_float(1e-5), "1e-05");
+        assert_eq!(format_float(-2.5e-7), "-2.5e-07");
+        assert_eq!(format_float(999_999.7), "1e+06");
+        assert_eq!(format_float(1_234_567.0), "1.23457e+06");
+        assert_eq!(format_float(99.99996), "100");
+        assert_eq!(format_float(0.853022), "0.853022");
     }
 }
