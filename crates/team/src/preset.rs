@@ -77,7 +77,7 @@ impl PresetParams {
 pub const PRESETS: &[PresetParams] = &[
     PresetParams {
         name: "novice",
-        description: "hesitant, wild kicks, risky passes, a timid goalie; shoots on sight from 30 m",
+        description: "hesitant, wild kicks, risky passes, a timid goalie; shoots on sight from 24 m",
         skill: Skill {
             decision_noise_deg: 12.0,
             reaction_cycles: 1,
@@ -86,11 +86,11 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.3,
             stamina_threshold: 0.1,
         },
-        shoot: PolicySpec::Naive { max_distance: 30.0 },
+        shoot: PolicySpec::Naive { max_distance: 24.0 },
     },
     PresetParams {
         name: "weak",
-        description: "loose kicks, some hesitation, careless stamina; naive shots from 27 m",
+        description: "loose kicks, some hesitation, careless stamina; naive shots from 22 m",
         skill: Skill {
             decision_noise_deg: 7.0,
             reaction_cycles: 1,
@@ -99,11 +99,11 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.45,
             stamina_threshold: 0.2,
         },
-        shoot: PolicySpec::Naive { max_distance: 27.0 },
+        shoot: PolicySpec::Naive { max_distance: 22.0 },
     },
     PresetParams {
         name: "club",
-        description: "a tidy amateur side: some kick noise, fair passing; naive shots from 26 m",
+        description: "a tidy amateur side: some kick noise, fair passing; naive shots from 20 m",
         skill: Skill {
             decision_noise_deg: 5.0,
             reaction_cycles: 1,
@@ -112,23 +112,23 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.55,
             stamina_threshold: 0.3,
         },
-        shoot: PolicySpec::Naive { max_distance: 26.0 },
+        shoot: PolicySpec::Naive { max_distance: 20.0 },
     },
     PresetParams {
         name: "mid",
-        description: "the reference team: small kick noise, safe passes, a good goalie; naive shots from 28 m",
+        description: "the reference team: small kick noise, safe passes, a good goalie; naive shots from 18 m",
         skill: Skill::MID,
         shoot: PolicySpec::NAIVE,
     },
     PresetParams {
         name: "mid_reach",
-        description: "the mid team's skills with the reach shoot policy (HELIOS-style, 9 targets, 25 m)",
+        description: "the mid team's skills with the reach shoot policy (HELIOS-style, 9 targets, 24 m)",
         skill: Skill::MID,
         shoot: PolicySpec::REACH,
     },
     PresetParams {
         name: "strong",
-        description: "quick and precise, patient passing, a sharp goalie; reach shots from 27 m",
+        description: "quick and precise, patient passing, a sharp goalie; reach shots from 25 m",
         skill: Skill {
             decision_noise_deg: 2.0,
             reaction_cycles: 0,
@@ -137,20 +137,20 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.8,
             stamina_threshold: 0.45,
         },
-        shoot: PolicySpec::Reach { targets: 11, max_distance: 27.0, safety: -2.5 },
+        shoot: PolicySpec::Reach { targets: 11, max_distance: 25.0, safety: -1.5 },
     },
     PresetParams {
         name: "elite",
-        description: "no hesitation, near-exact kicks, the best goalie, saves stamina; reach shots from 28 m",
+        description: "no hesitation, near-exact kicks, the best goalie, saves stamina; reach shots from 25 m",
         skill: Skill {
             decision_noise_deg: 1.0,
             reaction_cycles: 0,
             hesitation: 0.0,
-            pass_margin: 2.5,
+            pass_margin: 1.5,
             goalie_skill: 0.95,
             stamina_threshold: 0.5,
         },
-        shoot: PolicySpec::Reach { targets: 15, max_distance: 28.0, safety: -2.0 },
+        shoot: PolicySpec::Reach { targets: 15, max_distance: 25.0, safety: -1.0 },
     },
 ];
 

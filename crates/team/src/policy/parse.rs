@@ -9,8 +9,8 @@ pub const POLICY_NAMES: [&str; 4] = ["naive", "reach", "paper", "kok"];
 /// Parses a policy: `naive`, `reach`, `paper:PATH` or `kok:PATH`, each with
 /// optional `?key=value&key=value` options:
 ///
-/// * `naive?max_distance=28` (defaults: [`PolicySpec::NAIVE`]);
-/// * `reach?targets=9&max_distance=25&safety=-3` (defaults: [`PolicySpec::REACH`]);
+/// * `naive?max_distance=18` (defaults: [`PolicySpec::NAIVE`]);
+/// * `reach?targets=9&max_distance=24&safety=-2` (defaults: [`PolicySpec::REACH`]);
 /// * `paper:PATH?points=15&p_min=0.7&score_min=0.5&sigma=kok|refit&max_distance=35`
 ///   (defaults: [`PaperOptions::default`], the paper's);
 /// * `kok:PATH?points=15&threshold=0.5&sigma=kok|refit&max_distance=35`
