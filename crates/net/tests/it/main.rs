@@ -1,0 +1,4 @@
+//! goalmine-net's integration tests: one binary.
+
+mod client_fake_server;
+mod client_fuzz;
