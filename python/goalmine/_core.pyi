@@ -261,3 +261,29 @@ def bench_goalie(
     goalie_side: str = "left",
     progress: Callable[[int, int], object] | None = None,
 ) -> _GoalieBenchDict: ...
+
+class _ConnectReportDict(TypedDict):
+    side: str
+    team_name: str
+    unums: list[int]
+    synch: bool
+    time: int
+    cycles_answered: int
+    commands_sent: int
+    score: list[int]
+    finished: bool
+    server_replies: list[tuple[str, int]]
+    shots: int
+    passes: int
+
+def connect_team(
+    preset: str,
+    team_name: str,
+    host: str = "127.0.0.1",
+    port: int = 6000,
+    players: list[int] | None = None,
+    policy: str | None = None,
+    seed: int = 1,
+    init_timeout: float = 5.0,
+    silence_timeout: float = 30.0,
+) -> _ConnectReportDict: ...

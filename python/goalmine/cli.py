@@ -32,6 +32,8 @@ bench_app = typer.Typer(help="Benchmarks of the engine's teams against physical 
 app.add_typer(bench_app, name="bench")
 log_app = typer.Typer(help="Read rcssserver logs (.rcg any version, .rcl; gzip or not).", no_args_is_help=True)
 app.add_typer(log_app, name="log")
+team_app = typer.Typer(help="goalmine's team outside goalmine's own matches.", no_args_is_help=True)
+app.add_typer(team_app, name="team")
 
 out = Console()
 err = Console(stderr=True)
@@ -436,6 +438,49 @@ def tournament_cmd(
                   f"{len(live.blocked)} blocked kicks", highlight=False)
         err.print(quality.line(), highlight=False, soft_wrap=True)
         err.print(f"wrote {shots_path} and {blocked_path}", highlight=False)
+@team_app.command("connect")
+def team_connect_cmd(
+    preset: Annotated[str, typer.Option(help="Team preset (see `goalmine presets`).")],
+    team_name: Annotated[str, typer.Option(help="Team name sent in init (1-15 characters).")],
+    policy: Annotated[str | None, typer.Option(
+        help="Shoot policy instead of the preset's: naive, reach, paper:MODEL[?options], kok:MODEL[?options].")] = None,
+    host: Annotated[str, typer.Option(help="Server host.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(min=1, max=65535, help="Server player port (rcssserver's port).")] = 6000,
+    players: Annotated[str, typer.Option(help="Uniform numbers to connect, e.g. 1-11 or 2-5,9; 1 is the goalie.")]
+    = "1-11",
+    seed: Annotated[int, typer.Option(min=0, help="Seed of the team's own decision noise.")] = 1,
+    init_timeout: Annotated[float, typer.Option(min=0.01, help="Seconds to wait for each init reply.")] = 5.0,
+    silence_timeout: Annotated[float, typer.Option(min=0.01, help="Seconds of server silence before giving up.")]
+    = 30.0,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the report as JSON.")] = False,
+) -> None:
+    """Join an rcssserver (or goalmine serve) as eleven clients and play until time over.
+
+    The players play from fullstate: switch it on for their side (rcssserver server::fullstate_l=true or
+    server::fullstate_r=true; goalmine serve --fullstate-l/--fullstate-r).
+    """
+    from dataclasses import asdict
+
+    from goalmine import net
+
+    try:
+        unums = net.parse_players(players)
+    except ValueError as e:
+        raise typer.BadParameter(str(e), param_hint="--players") from None
+    with _step(f"{team_name} ({preset}) playing on {host}:{port}"):
+        report = _run(lambda: net.connect_team(preset, team_name, host, port, unums, policy, seed, init_timeout,
+                                               silence_timeout))
+    if as_json:
+        typer.echo(json.dumps(asdict(report)))
+        return
+    out.print(f"{report.team_name} on the {'left' if report.side == 'l' else 'right'}: players {report.unums}, "
+              f"{report.cycles_answered} cycles answered, {report.commands_sent} commands, "
+              f"score {report.score[0]}-{report.score[1]}, {'time over' if report.finished else 'not finished'}",
+              highlight=False)
+    for reply, count in report.server_replies:
+        err.print(f"  server replied ({reply}) x{count}", highlight=False)
+
+
 # -- models (train, evaluate, export-cpp) -----------------------------------------------------------
 
 

@@ -6,7 +6,7 @@ or ``"invalid_choice"``) and a ``loc`` tuple saying where the problem is.
 
 from __future__ import annotations
 
-__all__ = ["GoalmineError", "ParamError", "EngineError", "LogError", "LogFileError", "DatasetError"]
+__all__ = ["GoalmineError", "ParamError", "EngineError", "LogError", "LogFileError", "DatasetError", "NetError"]
 
 
 class GoalmineError(Exception):
@@ -43,3 +43,7 @@ class LogFileError(LogError, OSError):
 
 class DatasetError(GoalmineError, ValueError):
     """A shot dataset that does not follow the contract, or a feature set that does not fit it."""
+
+
+class NetError(GoalmineError, OSError):
+    """A server that refused, failed or fell silent while goalmine's team played on it as its clients."""

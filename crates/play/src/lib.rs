@@ -21,6 +21,7 @@ mod batch;
 mod config;
 mod error;
 mod experiment;
+pub mod external;
 mod goalie_bench;
 mod intent;
 mod runner;

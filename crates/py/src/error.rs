@@ -4,6 +4,7 @@
 use goalmine_core::ParamError;
 use goalmine_engine::EngineError;
 use goalmine_log::LogError;
+use goalmine_net::client::ClientError;
 use goalmine_play::MatchError;
 use goalmine_replay::ReplayError;
 use pyo3::exceptions::PyRuntimeError;
@@ -26,6 +27,14 @@ pub enum Error {
     Match(MatchError),
     /// A replay whose logs do not belong together, or that was stopped.
     Replay(ReplayError),
+    /// goalmine's team as a client of a server that failed or refused it.
+    Client(ClientError),
+}
+
+impl From<ClientError> for Error {
+    fn from(e: ClientError) -> Self {
+        Error::Client(e)
+    }
 }
 
 impl From<ReplayError> for Error {
@@ -114,6 +123,8 @@ impl Error {
             Error::Replay(e @ ReplayError::UnknownParameter { .. }) => ("ParamError", e.kind(), e.to_string()),
             Error::Replay(e @ ReplayError::Cancelled) => ("EngineError", e.kind(), e.to_string()),
             Error::Replay(e) => ("LogError", e.kind(), e.to_string()),
+            Error::Client(e @ ClientError::Options(_)) => ("ParamError", e.kind(), e.to_string()),
+            Error::Client(e) => ("NetError", e.kind(), e.to_string()),
         }
     }
 }
@@ -122,12 +133,14 @@ static PARAM_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 static ENGINE_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 static LOG_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 static LOG_FILE_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+static NET_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 
 fn class<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bound<'py, PyType>> {
     let cell = match name {
         "ParamError" => &PARAM_ERROR,
         "LogError" => &LOG_ERROR,
         "LogFileError" => &LOG_FILE_ERROR,
+        "NetError" => &NET_ERROR,
         _ => &ENGINE_ERROR,
     };
     cell.import(py, "goalmine.errors", name)

@@ -15,6 +15,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod net;
 mod replay;
 mod view;
 
@@ -143,5 +144,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiment::play_experiment, m)?)?;
     m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
     m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
+    m.add_function(wrap_pyfunction!(net::connect_team, m)?)?;
     Ok(())
 }

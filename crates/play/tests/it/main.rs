@@ -9,3 +9,4 @@ mod stats_vs_log;
 mod soccer;
 mod tournament;
 mod experiment;
+mod server_runner;
