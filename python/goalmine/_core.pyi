@@ -6,7 +6,8 @@ from typing import Any, Literal, TypedDict
 __all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
-           "play_experiment", "shot_views", "score_features"]
+           "play_experiment", "shot_views", "score_features",
+           "connect_team", "play_server_matches", "tournament_schedule"]
 
 __version__: str
 DEFAULT_MIN_GOAL_LINE_SPEED: float
@@ -287,3 +288,28 @@ def connect_team(
     init_timeout: float = 5.0,
     silence_timeout: float = 30.0,
 ) -> _ConnectReportDict: ...
+
+class _ServerMatchRowDict(TypedDict):
+    index: int
+    seed: int
+    status: str
+    detail: str
+    teams: list[str]
+    ports: list[int]
+    rcg: str | None
+    rcl: str | None
+    score: list[int] | None
+    log_teams: list[str | None] | None
+    players: list[int] | None
+    cycles: int | None
+    server_output: str
+    left_output: str
+    right_output: str
+    seconds: float
+
+def play_server_matches(
+    matches: list[tuple[str, str, str, str, str, bool, bool, int, str, int | None, str, float]],
+    workers: int = 1,
+    progress: Callable[[int, int], object] | None = None,
+) -> list[_ServerMatchRowDict]: ...
+def tournament_schedule(teams: int, rounds: int, seed: int) -> list[tuple[int, int, int, int, int]]: ...

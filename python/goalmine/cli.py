@@ -350,6 +350,47 @@ def _stats_table(result: play.MatchResult) -> Table:
     return table
 
 
+# Matches through a server (`--server serve`, `--server-cmd`): goalmine-play's external runner.
+_ServerOpt = Annotated[str, typer.Option(
+    help="inproc: the engine in this process (default); serve: `goalmine serve` in a child process, "
+         "its players as UDP clients.")]
+_ServerCmdOpt = Annotated[str | None, typer.Option(
+    help="Any server program instead, e.g. 'rcssserver server::synch_mode=true'. Placeholders {port} "
+         "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time}; without {port}, rcssserver's "
+         "options are appended (ports, auto_mode, log dirs, fullstate for goalmine's sides).")]
+_TeamCmdOpt = Annotated[str | None, typer.Option(
+    help="Start command of any team, placeholders {host} {port} {team} {seed}, e.g. "
+         "'cd ~/helios-base/src && ./start.sh -h {host} -p {port} -t {team}' (default: goalmine team connect).")]
+_TimeoutOpt = Annotated[float, typer.Option(min=1.0, help="Seconds a match through a server may take.")]
+
+
+def _through_server(server: str, server_cmd: str | None, left_cmd: str | None, right_cmd: str | None) -> bool:
+    """Whether the matches go through a server process (any option other than --server inproc)."""
+    from goalmine import net
+
+    if server not in net.SERVER_CHOICES:
+        raise typer.BadParameter(f"{server!r}: expected one of {', '.join(net.SERVER_CHOICES)}", param_hint="--server")
+    if server == "inproc" and server_cmd is None and (left_cmd or right_cmd):
+        raise typer.BadParameter("team commands need a server: --server serve or --server-cmd", param_hint="--left-cmd")
+    return server != "inproc" or server_cmd is not None
+
+
+def _server_progress() -> Progress:
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    TimeRemainingColumn(), console=err, transient=not err.is_terminal, disable=not err.is_terminal)
+
+
+def _print_server_failures(rows: list[Any]) -> None:
+    for r in rows:
+        if r.ok:
+            continue
+        err.print(f"[bold red]match {r.index}[/] (seed {r.seed}) {r.status}: {r.detail}", highlight=False)
+        for who, text in (("server", r.server_output), ("left", r.left_output), ("right", r.right_output)):
+            lines = [ln for ln in text.splitlines() if ln.strip()][-5:]
+            for ln in lines:
+                err.print(f"    {who}| {ln}", highlight=False, markup=False)
+
+
 @app.command("match")
 def match_cmd(
     left: Annotated[str, typer.Option(help="Preset of the left team (see `goalmine presets`).")],
@@ -360,10 +401,19 @@ def match_cmd(
     gzip: Annotated[bool, typer.Option(help="gzip the logs.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON: score, shots, catches, cycles, seed and more.")] = False,
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
+    server: _ServerOpt = "inproc",
+    server_cmd: _ServerCmdOpt = None,
+    left_cmd: _TeamCmdOpt = None,
+    right_cmd: _TeamCmdOpt = None,
+    timeout: _TimeoutOpt = 600.0,
 ) -> None:
     """Play a full match (6000 cycles, two halves) and print the score and team statistics."""
     from goalmine import play
 
+    if _through_server(server, server_cmd, left_cmd, right_cmd):
+        _server_match(left, right, seed, profile, log, as_json, cycles, server, server_cmd, left_cmd, right_cmd,
+                      timeout)
+        return
     with _step(f"playing {left} vs {right} (seed {seed})"):
         result = _run(lambda: play.play_match(left, right, seed, profile, log, gzip, cycles))
     if as_json:
@@ -373,6 +423,36 @@ def match_cmd(
     out.print(_stats_table(result))
     if result.rcg is not None:
         err.print(f"wrote {result.rcg}" + (f" and {result.rcl}" if result.rcl else ""), highlight=False)
+
+
+def _server_match(left: str, right: str, seed: int, profile: str, log: Path | None, as_json: bool,
+                  cycles: int | None, server: str, server_cmd: str | None, left_cmd: str | None,
+                  right_cmd: str | None, timeout: float) -> None:
+    """`goalmine match` through a server: one row, the shots mined from its logs."""
+    from dataclasses import asdict
+
+    from goalmine import net
+
+    directory = net.server_log_dir(log)
+    spec = net.match_spec(server, server_cmd, left, right, seed, directory, profile=profile, left_cmd=left_cmd,
+                          right_cmd=right_cmd, cycles=cycles, timeout=timeout)
+    with _step(f"playing {spec.teams[0]} vs {spec.teams[1]} through a server (seed {seed})"):
+        row = _run(lambda: net.play_server_matches([spec])[0])
+    shots = _run(lambda: net.mined_shots([row], workers=1))
+    if as_json:
+        d = asdict(row)
+        d["shots"] = None if shots is None else [int((shots.side == s).sum()) for s in ("l", "r")]
+        typer.echo(json.dumps(d))
+    elif row.score is not None:
+        out.print(f"[bold]{row.teams[0]} {row.score[0]} - {row.score[1]} {row.teams[1]}[/] ({row.status}, "
+                  f"{row.cycles} cycles, {row.seconds:.1f} s)", highlight=False)
+        if shots is not None:
+            out.print(f"shots (mined from the log): {int((shots.side == 'l').sum())} - "
+                      f"{int((shots.side == 'r').sum())}", highlight=False)
+    _print_server_failures([row])
+    err.print(f"logs in {directory}", highlight=False)
+    if not row.ok:
+        raise typer.Exit(code=2)
 
 
 @app.command("tournament")
@@ -391,12 +471,19 @@ def tournament_cmd(
         help="Mine the shots live (no logs needed) and write them here (Parquet, schema 1; blocked kicks "
              "beside it as <stem>-blocked.parquet); prints the detector's precision and recall against the "
              "teams' shot intents.")] = None,
+    server: _ServerOpt = "inproc",
+    server_cmd: _ServerCmdOpt = None,
+    timeout: _TimeoutOpt = 600.0,
 ) -> None:
     """Round robin between presets in parallel: progress, standings, per-match rows to Parquet."""
     from goalmine import data, play
 
     names = [t.strip() for t in teams.split(",") if t.strip()]
     n_workers = play.default_workers() if workers is None else workers
+    if _through_server(server, server_cmd, None, None):
+        _server_tournament(names, output, rounds, n_workers, seed, profile, log, as_json, cycles, shots, server,
+                           server_cmd, timeout)
+        return
     total = rounds * len(names) * (len(names) - 1)
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TimeRemainingColumn(), console=err, transient=not err.is_terminal,
@@ -479,6 +566,42 @@ def team_connect_cmd(
               highlight=False)
     for reply, count in report.server_replies:
         err.print(f"  server replied ({reply}) x{count}", highlight=False)
+
+
+def _server_tournament(names: list[str], output: Path, rounds: int, workers: int, seed: int, profile: str,
+                       log: Path | None, as_json: bool, cycles: int | None, shots_out: Path | None, server: str,
+                       server_cmd: str | None, timeout: float) -> None:
+    """`goalmine tournament` through servers: the in-process schedule, each match in its own directory."""
+    from goalmine import data, net, play
+
+    directory = net.server_log_dir(log)
+    schedule = _core.tournament_schedule(len(names), rounds, seed)
+    specs = [net.match_spec(server, server_cmd, names[li], names[ri], s, directory / f"match-{i:04d}",
+                            profile=profile, cycles=cycles, timeout=timeout) for i, _, li, ri, s in schedule]
+    with _server_progress() as progress:
+        task = progress.add_task(f"{len(specs)} matches through servers, {workers} at once", total=len(specs))
+        rows = _run(lambda: net.play_server_matches(specs, workers,
+                                                    lambda done, _t: progress.update(task, completed=done)))
+    shots = _run(lambda: net.mined_shots(rows))
+    frame = net.tournament_rows(names, schedule, rows, shots)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    frame.to_parquet(output, index=False)
+    table = play.standings_of_rows(frame[frame.status == "ok"], names)
+    if as_json:
+        typer.echo(table.to_json(orient="records"))
+    else:
+        t = Table(title=f"{int((frame.status == 'ok').sum())}/{len(frame)} matches through a server, base seed {seed}")
+        for col in ("team", "played", "W", "D", "L", "GF", "GA", "GD", "shots", "catches", "points"):
+            t.add_column(col, justify="left" if col == "team" else "right")
+        for row in table.itertuples(index=False):
+            t.add_row(str(row.team), str(row.played), str(row.won), str(row.drawn), str(row.lost), str(row.goals_for),
+                      str(row.goals_against), str(row.goal_diff), str(row.shots), str(row.catches), str(row.points))
+        out.print(t)
+    _print_server_failures(rows)
+    err.print(f"wrote {output} ({len(frame)} matches); logs in {directory}", highlight=False)
+    if shots_out is not None and shots is not None:
+        shots_path, _ = data.write_shots(shots, shots_out)
+        err.print(f"wrote {shots_path} ({len(shots)} shots mined from the logs)", highlight=False)
 
 
 # -- models (train, evaluate, export-cpp) -----------------------------------------------------------
@@ -685,6 +808,9 @@ def experiment_cmd(
     seed: Annotated[int, typer.Option(min=0, help="Base seed of the paired schedule.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print results.json instead of Table 2.")] = False,
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
+    server: _ServerOpt = "inproc",
+    server_cmd: _ServerCmdOpt = None,
+    timeout: _TimeoutOpt = 600.0,
 ) -> None:
     """The paper's experiment: A vs B on paired seeds; Table 2, 95% CIs and tests, per-match rows."""
     from goalmine import play
@@ -692,6 +818,7 @@ def experiment_cmd(
     from goalmine import experiment
     from goalmine.experiment_run import policy_label, run_and_write
 
+    _through_server(server, server_cmd, None, None)
     n_workers = play.default_workers() if workers is None else workers
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TimeRemainingColumn(), console=err, transient=not err.is_terminal,
@@ -703,7 +830,8 @@ def experiment_cmd(
             progress.update(task, completed=done)
 
         rows, results = _run(lambda: run_and_write(a, b, output, team=team, matches=matches, profile=profile,
-                                                   workers=n_workers, seed=seed, progress=advance, cycles=cycles))
+                                                   workers=n_workers, seed=seed, progress=advance, cycles=cycles,
+                                                   server=server, server_cmd=server_cmd, timeout=timeout))
     if as_json:
         typer.echo(json.dumps(results, indent=2, allow_nan=False))
     else:

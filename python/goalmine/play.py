@@ -43,6 +43,7 @@ __all__ = [
     "preset_names",
     "presets",
     "standings",
+    "standings_of_rows",
 ]
 
 
@@ -266,21 +267,34 @@ def matches_frame(matches: Sequence[TournamentMatch]) -> pd.DataFrame:
 def standings(matches: Sequence[TournamentMatch], teams: Sequence[str]) -> pd.DataFrame:
     """Per team of the list (a preset listed twice counts twice, as ``name#2``):
     played, won, drawn, lost, goals for and against, shots, points (3/1/0), best first."""
+    rows = pd.DataFrame([{
+        "left_index": m.left_index, "right_index": m.right_index, "score_l": m.result.score[0],
+        "score_r": m.result.score[1], "shots_l": m.result.stats[0].shots, "shots_r": m.result.stats[1].shots,
+        "catches_l": m.result.stats[0].goalie_catches, "catches_r": m.result.stats[1].goalie_catches,
+    } for m in matches])
+    return standings_of_rows(rows, teams)
+
+
+def standings_of_rows(rows: pd.DataFrame, teams: Sequence[str]) -> pd.DataFrame:
+    """:func:`standings` from per-match rows (``left_index``, ``right_index``, ``score_l/r``, ``shots_l/r``,
+    ``catches_l/r``), e.g. of matches played through a server."""
     names = list(teams)
     labels = [t if names.count(t) == 1 else f"{t}#{names[:k + 1].count(t)}" for k, t in enumerate(names)]
     counts = ("played", "won", "drawn", "lost", "goals_for", "goals_against", "shots", "catches", "points")
     table: list[dict[str, int]] = [dict.fromkeys(counts, 0) for _ in names]
-    for m in matches:
-        r = m.result
-        for side, k in ((0, m.left_index), (1, m.right_index)):
+    for m in rows.itertuples(index=False):
+        score = (int(m.score_l), int(m.score_r))
+        shots = (int(m.shots_l), int(m.shots_r))
+        catches = (int(m.catches_l), int(m.catches_r))
+        for side, k in ((0, int(m.left_index)), (1, int(m.right_index))):
             row = table[k]
-            gf, ga = r.score[side], r.score[1 - side]
+            gf, ga = score[side], score[1 - side]
             outcome = "won" if gf > ga else "drawn" if gf == ga else "lost"
             row["played"] += 1
             row["goals_for"] += gf
             row["goals_against"] += ga
-            row["shots"] += r.stats[side].shots
-            row["catches"] += r.stats[side].goalie_catches
+            row["shots"] += shots[side]
+            row["catches"] += catches[side]
             row[outcome] += 1
             row["points"] += {"won": 3, "drawn": 1, "lost": 0}[outcome]
     frame = pd.DataFrame([{"team": label, **row} for label, row in zip(labels, table)])

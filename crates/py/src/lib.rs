@@ -145,5 +145,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
     m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
     m.add_function(wrap_pyfunction!(net::connect_team, m)?)?;
+    m.add_function(wrap_pyfunction!(net::play_server_matches, m)?)?;
+    m.add_function(wrap_pyfunction!(net::tournament_schedule, m)?)?;
     Ok(())
 }
