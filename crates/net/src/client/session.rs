@@ -14,7 +14,8 @@ use super::command::{command_count, command_text};
 use super::error::ClientError;
 use super::fullstate::Fullstate;
 use super::message::{parse_message, RefereeCall, SenseBody, ServerMessage};
-use goalmine_core::{Frame, PlayMode, PlayerId, PlayerType, Profile, Side};
+use super::view::TeamView;
+use goalmine_core::{PlayMode, PlayerId, PlayerType, Profile, Side};
 use goalmine_engine::Observation;
 use goalmine_log::Header;
 use goalmine_team::{ShotIntent, Team, TeamStats};
@@ -252,8 +253,7 @@ struct Game<'a> {
     params_from: Option<usize>,
     profile: Option<Profile>,
     player_types: Vec<PlayerType>,
-    frame: Frame,
-    last_step: Option<(u32, PlayMode)>,
+    view: TeamView,
     time: u32,
     score: [u32; 2],
     finished: bool,
@@ -274,8 +274,7 @@ impl<'a> Game<'a> {
             params_from: None,
             profile: None,
             player_types: Vec::new(),
-            frame: Frame::empty(),
-            last_step: None,
+            view: TeamView::new(side),
             time: 0,
             score: [0, 0],
             finished: false,
@@ -392,27 +391,16 @@ impl<'a> Game<'a> {
         let newest = slots.iter().filter(|s| s.fresh).filter_map(|s| s.fullstate.as_deref()).max_by_key(|f| f.time);
         let have_frame = match (ready, newest) {
             (true, Some(fs)) => {
-                fs.write_frame(self.side, &mut self.frame);
+                self.view.step(fs);
                 true
             }
             _ => false,
         };
         if have_frame {
-            self.score = self.frame.score;
-            // The engine's clock stands in stoppages and before kick-off; its
-            // frames then count the steps (before kick-off they do not).
-            let step = (self.frame.time, self.frame.play_mode);
-            self.frame.stoppage = match self.last_step {
-                Some((t, _)) if t == step.0 && step.1 != PlayMode::BeforeKickOff => self.frame.stoppage + 1,
-                Some((t, _)) if t == step.0 => self.frame.stoppage,
-                _ => 0,
-            };
-            self.last_step = Some(step);
+            self.score = self.view.frame().score;
             for s in slots.iter() {
                 if let Some(fs) = s.fullstate.as_deref().filter(|_| s.fresh) {
-                    let c = &mut self.frame.players[s.id.index()].counters;
-                    let [kick, dash, turn, catch, moves, turn_neck, change_view, say, change_focus] = fs.count;
-                    *c = goalmine_core::Counters { kick, dash, turn, catch, moves, turn_neck, change_view, say, change_focus, tackle: s.sense.tackle_count, ..*c };
+                    self.view.own_counters(s.id, fs.count, s.sense.tackle_count);
                 }
             }
             self.cycles_answered += 1;
@@ -421,7 +409,7 @@ impl<'a> Game<'a> {
         for s in slots.iter_mut() {
             if have_frame && s.fresh {
                 if let Some(profile) = &profile {
-                    let obs = Observation { frame: &self.frame, me: s.id, profile, player_types: &self.player_types };
+                    let obs = Observation { frame: self.view.frame(), me: s.id, profile, player_types: &self.player_types };
                     let cmd = self.team.act(&obs);
                     let text = command_text(&cmd);
                     if !text.is_empty() {
