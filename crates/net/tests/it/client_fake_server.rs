@@ -24,6 +24,7 @@ struct FakeServer {
     fullstate: bool,
     /// How long to wait for a player's next datagram.
     reply_timeout: Duration,
+    synch: bool,
 }
 
 fn text(buf: &[u8]) -> String {
@@ -45,7 +46,7 @@ impl FakeServer {
     fn new(fullstate: bool) -> Self {
         let well_known = UdpSocket::bind("127.0.0.1:0").unwrap();
         well_known.set_read_timeout(Some(Duration::from_secs(10))).unwrap();
-        FakeServer { well_known, players: Vec::new(), fullstate, reply_timeout: Duration::from_secs(5) }
+        FakeServer { well_known, players: Vec::new(), fullstate, reply_timeout: Duration::from_secs(5), synch: true }
     }
 
     fn port(&self) -> u16 {
@@ -53,7 +54,7 @@ impl FakeServer {
     }
 
     fn accept(&mut self, count: usize) {
-        let sp = ServerParams { synch_mode: true, fullstate_l: self.fullstate, ..ServerParams::default() };
+        let sp = ServerParams { synch_mode: self.synch, fullstate_l: self.fullstate, ..ServerParams::default() };
         let pp = PlayerParams::default();
         for k in 0..count {
             let mut buf = [0u8; 8192];
@@ -82,7 +83,27 @@ impl FakeServer {
             if self.fullstate {
                 send(&p.socket, &fullstate_text(frame, p.side));
             }
-            send(&p.socket, "(think)");
+            if self.synch {
+                send(&p.socket, "(think)");
+            }
+        }
+        if !self.synch {
+            // Real time: whatever each player sends within the next 100 ms.
+            std::thread::sleep(Duration::from_millis(100));
+            return self
+                .players
+                .iter()
+                .map(|p| {
+                    p.socket.set_nonblocking(true).unwrap();
+                    let mut got = Vec::new();
+                    let mut buf = [0u8; 8192];
+                    while let Ok(len) = p.socket.recv(&mut buf) {
+                        got.push(text(&buf[..len]));
+                    }
+                    p.socket.set_nonblocking(false).unwrap();
+                    got
+                })
+                .collect();
         }
         self.players
             .iter()
@@ -247,4 +268,28 @@ fn no_server_is_a_timeout_naming_the_address() {
     let err = connect_team(&opts, |side| Team::new(side, &preset("mid").unwrap(), 1)).unwrap_err();
     assert_eq!(err.kind(), "no_reply");
     assert!(err.to_string().contains(&format!("127.0.0.1:{port}")), "{err}");
+}
+
+#[test]
+fn in_real_time_every_player_answers_within_the_cycle_without_done() {
+    let mut server = FakeServer::new(true);
+    server.synch = false;
+    let client = run_client(server.port(), "RealTime");
+    server.accept(11);
+    let frame = before_kick_off_frame();
+    for t in 0..3 {
+        let answers = server.cycle(&frame);
+        for (p, got) in server.players.iter().zip(&answers) {
+            assert!(!got.iter().any(|d| d == "(done)"), "no (done) in real time: {got:?}");
+            if t == 0 {
+                assert!(got.len() == 1 && got[0].starts_with("(move "), "unum {}: {got:?}", p.unum);
+            }
+        }
+    }
+    for p in &server.players {
+        send(&p.socket, "(hear 0 referee time_over)");
+    }
+    let report = client.join().unwrap().unwrap();
+    assert!(report.finished && !report.synch);
+    assert_eq!(report.cycles_answered, 3);
 }
