@@ -70,8 +70,9 @@ ServerCmdOpt = Annotated[str | None, typer.Option(
          "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time}; without {port}, rcssserver's "
          "options are appended (ports, auto_mode, log dirs, fullstate for goalmine's sides).")]
 TeamCmdOpt = Annotated[str | None, typer.Option(
-    help="Start command of any team, placeholders {host} {port} {team} {seed}, e.g. "
-         "'cd ~/helios-base/src && ./start.sh -h {host} -p {port} -t {team}' (default: goalmine team connect).")]
+    help="Start command of any team, placeholders {host} {port} {coach_port} {olcoach_port} {team} {seed} (the "
+         "three ports are consecutive), e.g. '~/helios-base/build/bin/start.sh -h {host} -p {port} -t {team}' "
+         "(default: goalmine team connect).")]
 TimeoutOpt = Annotated[float, typer.Option(min=1.0, help="Seconds a match through a server may take.")]
 
 

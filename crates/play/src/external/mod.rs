@@ -16,15 +16,16 @@
 //! `{half_time}` (seconds); a template without `{port}` is taken for
 //! rcssserver and gets its options appended (ports, `auto_mode`, log
 //! directories, fullstate for the sides that need it, normal time only).
-//! Teams: `{host}`, `{port}`, `{team}` (its name), `{seed}` (that side's
-//! team seed, as in-process matches derive it).
+//! Teams: `{host}`, `{port}`, `{coach_port}`, `{olcoach_port}`, `{team}`
+//! (its name), `{seed}` (that side's team seed, as in-process matches
+//! derive it). The three ports are consecutive, as rcssserver's defaults.
 
 mod logs;
 mod process;
 
 use crate::config::MatchSeeds;
 pub use logs::{MatchLogs, SideSeen};
-pub use process::{free_udp_ports, tail, udp_port_bound};
+pub use process::{free_udp_port_triple, tail, udp_port_bound};
 use process::{describe, Launched};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -174,13 +175,20 @@ pub fn server_command(m: &ServerMatch, ports: [u16; 3]) -> String {
     s
 }
 
-/// Side `side`'s (0 left, 1 right) team command of `m` on port `port`.
-pub fn team_command(m: &ServerMatch, side: usize, port: u16) -> String {
+/// Side `side`'s (0 left, 1 right) team command of `m` on `ports`.
+pub fn team_command(m: &ServerMatch, side: usize, ports: [u16; 3]) -> String {
     let seeds = MatchSeeds::derive(m.seed);
     let seed = if side == 0 { seeds.left } else { seeds.right };
     fill(
         &m.team_cmds[side],
-        &[("host", quote(&m.host)), ("port", port.to_string()), ("team", quote(&m.team_names[side])), ("seed", seed.to_string())],
+        &[
+            ("host", quote(&m.host)),
+            ("port", ports[0].to_string()),
+            ("coach_port", ports[1].to_string()),
+            ("olcoach_port", ports[2].to_string()),
+            ("team", quote(&m.team_names[side])),
+            ("seed", seed.to_string()),
+        ],
     )
 }
 
@@ -218,8 +226,8 @@ pub fn play_server_match(m: &ServerMatch, index: usize, cancel: &AtomicBool) -> 
         row.detail = format!("cannot create {}: {e}", m.dir.display());
         return finish(row, &mut procs);
     }
-    let ports = match free_udp_ports(3) {
-        Ok(p) => [p[0], p[1], p[2]],
+    let ports = match free_udp_port_triple() {
+        Ok(p) => p,
         Err(e) => {
             row.detail = format!("no free UDP ports: {e}");
             return finish(row, &mut procs);
@@ -247,7 +255,7 @@ pub fn play_server_match(m: &ServerMatch, index: usize, cancel: &AtomicBool) -> 
         std::thread::sleep(Duration::from_millis(20));
     }
     for (side, role) in [(0, "left"), (1, "right")] {
-        match Launched::start(role, &team_command(m, side, ports[0]), &m.dir) {
+        match Launched::start(role, &team_command(m, side, ports), &m.dir) {
             Ok(p) => procs.push(p),
             Err(e) => {
                 row.status = if side == 0 { ServerMatchStatus::LeftCrashed } else { ServerMatchStatus::RightCrashed };

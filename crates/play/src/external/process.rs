@@ -118,10 +118,25 @@ pub fn udp_port_bound(port: u16) -> bool {
     })
 }
 
-/// `n` UDP ports free on this host right now (held at once, so distinct).
-pub fn free_udp_ports(n: usize) -> std::io::Result<Vec<u16>> {
-    let sockets = (0..n).map(|_| std::net::UdpSocket::bind("127.0.0.1:0")).collect::<std::io::Result<Vec<_>>>()?;
-    sockets.iter().map(|s| s.local_addr().map(|a| a.port())).collect()
+/// Three consecutive UDP ports free on this host right now, as rcssserver's
+/// defaults are (6000, 6001, 6002): team scripts such as helios-base's
+/// `start.sh` find the online coach at the player port + 2.
+pub fn free_udp_port_triple() -> std::io::Result<[u16; 3]> {
+    use std::net::UdpSocket;
+    let mut last = None;
+    for _ in 0..200 {
+        let first = UdpSocket::bind("127.0.0.1:0")?;
+        let base = first.local_addr()?.port();
+        if base > u16::MAX - 2 {
+            continue;
+        }
+        let next = (UdpSocket::bind(("127.0.0.1", base + 1)), UdpSocket::bind(("127.0.0.1", base + 2)));
+        match next {
+            (Ok(_), Ok(_)) => return Ok([base, base + 1, base + 2]),
+            (Err(e), _) | (_, Err(e)) => last = Some(e),
+        }
+    }
+    Err(last.unwrap_or_else(|| std::io::Error::new(std::io::ErrorKind::AddrInUse, "no three consecutive free UDP ports")))
 }
 
 #[cfg(test)]
@@ -145,8 +160,8 @@ mod tests {
     fn ports_and_status() {
         let s = std::net::UdpSocket::bind("127.0.0.1:0").unwrap();
         assert!(udp_port_bound(s.local_addr().unwrap().port()));
-        let ports = free_udp_ports(3).unwrap();
-        assert_eq!(ports.iter().collect::<std::collections::HashSet<_>>().len(), 3);
+        let [a, b, c] = free_udp_port_triple().unwrap();
+        assert!(b == a + 1 && c == a + 2);
         let dir = std::env::temp_dir();
         let mut p = Launched::start("false", "exit 3", &dir).unwrap();
         while p.poll().is_none() {
