@@ -7,3 +7,4 @@ mod handshake;
 mod synch;
 mod client_fake_server;
 mod client_fuzz;
+mod loopback_match;
