@@ -7,4 +7,5 @@ mod handshake;
 mod synch;
 mod client_fake_server;
 mod client_fuzz;
+mod loopback;
 mod loopback_match;
