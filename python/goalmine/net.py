@@ -92,9 +92,11 @@ def team_command(preset: str, policy: str | None = None) -> str:
 
 
 def serve_command(profile: str = "v19", half_time: bool = False) -> str:
-    """``goalmine serve`` in synch and auto mode, fullstate to both sides, logs into the match directory."""
+    """``goalmine serve`` in synch and auto mode, fullstate to both sides, logs into the match directory, the world
+    seeded and the kick-off timed as in the in-process match of the same seed."""
     cmd = (f"{goalmine_command()} serve --port {{port}} --coach-port {{coach_port}} --olcoach-port {{olcoach_port}} "
-           f"--synch --auto --fullstate-l --fullstate-r --seed {{world_seed}} --log {{log_dir}} "
+           f"--synch --auto --kick-off-wait {{kick_off_wait}} --fullstate-l --fullstate-r --seed {{world_seed}} "
+           f"--log {{log_dir}} "
            f"--profile {shlex.quote(profile)}")
     return cmd + (" --half-time {half_time}" if half_time else "")
 

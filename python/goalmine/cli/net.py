@@ -67,7 +67,7 @@ ServerOpt = Annotated[str, typer.Option(
          "its players as UDP clients.")]
 ServerCmdOpt = Annotated[str | None, typer.Option(
     help="Any server program instead, e.g. 'rcssserver server::synch_mode=true'. Placeholders {port} "
-         "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time}; without {port}, rcssserver's "
+         "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time} {kick_off_wait}; without {port}, rcssserver's "
          "options are appended (ports, auto_mode, log dirs, fullstate for goalmine's sides).")]
 TeamCmdOpt = Annotated[str | None, typer.Option(
     help="Start command of any team, placeholders {host} {port} {coach_port} {olcoach_port} {team} {seed} (the "

@@ -13,7 +13,8 @@
 //! Commands are shell templates. Server: `{port}`, `{coach_port}`,
 //! `{olcoach_port}`, `{log_dir}`, `{seed}` (the match seed), `{world_seed}`
 //! (the world's seed derived from it, as in-process matches use it),
-//! `{half_time}` (seconds); a template without `{port}` is taken for
+//! `{half_time}` (seconds), `{kick_off_wait}` (the before_kick_off steps
+//! an in-process match waits before its kick-off); a template without `{port}` is taken for
 //! rcssserver and gets its options appended (ports, `auto_mode`, log
 //! directories, fullstate for the sides that need it, normal time only).
 //! Teams: `{host}`, `{port}`, `{coach_port}`, `{olcoach_port}`, `{team}`
@@ -155,6 +156,7 @@ pub fn server_command(m: &ServerMatch, ports: [u16; 3]) -> String {
         ("seed", m.seed.to_string()),
         ("world_seed", seeds.world.to_string()),
         ("half_time", m.half_time_secs.map(|h| h.to_string()).unwrap_or_default()),
+        ("kick_off_wait", crate::KICK_OFF_DELAY.to_string()),
     ];
     if m.server_cmd.contains("{port}") {
         return fill(&m.server_cmd, &values);
