@@ -1,7 +1,7 @@
 //! goalmine's team as eleven rcssserver clients in one process: each player
 //! has its own UDP socket, makes its own `init`, learns its own server port
-//! from the reply, and from then on talks only to that port. One reader
-//! thread per socket hands datagrams to the team's loop, which decides every
+//! from the reply, and from then on talks only to that port. One thread
+//! polls the eleven sockets and decides every
 //! player's command for a cycle from the same fullstate frame, as the
 //! in-process match does (`goalmine_play`'s runner).
 //!
@@ -20,9 +20,6 @@ use goalmine_engine::Observation;
 use goalmine_log::Header;
 use goalmine_team::{ShotIntent, Team, TeamStats};
 use std::net::{SocketAddr, ToSocketAddrs, UdpSocket};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc;
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// The largest datagram rcssserver sends or reads.
@@ -104,12 +101,6 @@ pub struct ConnectReport {
     pub server_replies: Vec<(String, u32)>,
     pub intents: Vec<ShotIntent>,
     pub stats: TeamStats,
-}
-
-enum Inbox {
-    Datagram(usize, Vec<u8>),
-    /// The socket failed (the server is gone: ECONNREFUSED on loopback).
-    Closed(usize, std::io::Error),
 }
 
 /// One connected player.
@@ -204,44 +195,16 @@ pub fn connect_team(opts: &ConnectOptions, make_team: impl FnOnce(Side) -> Team)
         });
     }
     let side = side.expect("at least one player");
-    let stop = Arc::new(AtomicBool::new(false));
-    let (tx, rx) = mpsc::channel();
-    let mut readers = Vec::new();
-    for (i, slot) in slots.iter().enumerate() {
-        let socket = slot.socket.try_clone().map_err(socket_err(slot.id.unum))?;
-        let (tx, stop) = (tx.clone(), stop.clone());
-        readers.push(std::thread::spawn(move || read_loop(i, socket, tx, stop)));
+    for slot in &slots {
+        slot.socket.set_nonblocking(true).map_err(socket_err(slot.id.unum))?;
     }
-    drop(tx);
     let mut game = Game::new(side, opts, make_team(side));
-    let outcome = game.run(&mut slots, &rx);
+    let outcome = game.run(&mut slots);
     for s in &slots {
         let _ = send(&s.socket, "(bye)", s.id.unum);
     }
-    stop.store(true, Ordering::Relaxed);
-    for r in readers {
-        let _ = r.join();
-    }
     outcome?;
     Ok(game.report(&slots))
-}
-
-fn read_loop(i: usize, socket: UdpSocket, tx: mpsc::Sender<Inbox>, stop: Arc<AtomicBool>) {
-    let mut buf = vec![0u8; MAX_DATAGRAM];
-    while !stop.load(Ordering::Relaxed) {
-        match socket.recv(&mut buf) {
-            Ok(n) => {
-                if tx.send(Inbox::Datagram(i, buf[..n].to_vec())).is_err() {
-                    return;
-                }
-            }
-            Err(e) if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted) => {}
-            Err(e) => {
-                let _ = tx.send(Inbox::Closed(i, e));
-                return;
-            }
-        }
-    }
 }
 
 /// The team's side of the match: parameters, the shared frame, the team.
@@ -290,26 +253,46 @@ impl<'a> Game<'a> {
         self.header.server.synch_mode
     }
 
-    fn run(&mut self, slots: &mut [Slot], rx: &mpsc::Receiver<Inbox>) -> Result<(), ClientError> {
+    /// One thread for the eleven sockets: poll(2) until any has datagrams,
+    /// read every socket dry, answer when the cycle is complete.
+    fn run(&mut self, slots: &mut [Slot]) -> Result<(), ClientError> {
+        use std::os::fd::AsRawFd;
+        let mut fds: Vec<libc::pollfd> = slots.iter().map(|s| libc::pollfd { fd: s.socket.as_raw_fd(), events: libc::POLLIN, revents: 0 }).collect();
+        let mut buf = vec![0u8; MAX_DATAGRAM];
         let mut last_heard = Instant::now();
         loop {
             let wait = match self.first_fresh {
                 Some(t) if !self.synch() => self.opts.realtime_wait.saturating_sub(t.elapsed()),
                 _ => Duration::from_millis(100),
             };
-            match rx.recv_timeout(wait) {
-                Ok(Inbox::Datagram(i, bytes)) => {
-                    last_heard = Instant::now();
-                    self.on_datagram(slots, i, &bytes)?;
+            let ms = i32::try_from(wait.as_micros().div_ceil(1000)).unwrap_or(i32::MAX);
+            // SAFETY: `fds` is a live array of `fds.len()` pollfd structs.
+            let ready = unsafe { libc::poll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, ms) };
+            if ready < 0 {
+                let e = std::io::Error::last_os_error();
+                if e.kind() == std::io::ErrorKind::Interrupted {
+                    continue;
                 }
-                Ok(Inbox::Closed(i, e)) => {
-                    if self.finished {
-                        return Ok(());
+                return Err(ClientError::Socket { unum: slots[0].id.unum, source: e });
+            }
+            for i in 0..fds.len() {
+                if fds[i].revents == 0 {
+                    continue;
+                }
+                loop {
+                    let got = slots[i].socket.recv(&mut buf);
+                    match got {
+                        Ok(n) => {
+                            last_heard = Instant::now();
+                            self.on_datagram(slots, i, &buf[..n])?;
+                        }
+                        Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => break,
+                        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                        // The server is gone (ECONNREFUSED on a connected socket).
+                        Err(_) if self.finished => return Ok(()),
+                        Err(e) => return Err(ClientError::Socket { unum: slots[i].id.unum, source: e }),
                     }
-                    return Err(ClientError::Socket { unum: slots[i].id.unum, source: e });
                 }
-                Err(mpsc::RecvTimeoutError::Timeout) => {}
-                Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(()),
             }
             if self.finished {
                 return Ok(());

@@ -285,8 +285,19 @@ pub fn play_server_match(m: &ServerMatch, index: usize, cancel: &AtomicBool) -> 
         }
         if Instant::now() >= deadline {
             row.status = ServerMatchStatus::Timeout;
-            row.detail = format!("the server had not ended after {:?}", m.timeout);
             row.logs = MatchLogs::find(&m.dir).ok().flatten();
+            let teams: Vec<String> = procs[1..]
+                .iter_mut()
+                .map(|p| match p.poll() {
+                    Some(s) => format!("the {} team's command had ended ({})", p.role, describe(s)),
+                    None => format!("the {} team's command was still running", p.role),
+                })
+                .collect();
+            let seen = match &row.logs {
+                Some(l) => format!("; the game log shows {} left and {} right players", l.sides[0].players, l.sides[1].players),
+                None => "; no game log yet (a server in auto mode waits for all 22 players)".to_string(),
+            };
+            row.detail = format!("the server had not ended after {:?}: {}{seen}", m.timeout, teams.join(", "));
             return finish(row, &mut procs);
         }
         std::thread::sleep(Duration::from_millis(20));

@@ -61,3 +61,20 @@ fn a_server_that_never_listens_or_writes_no_log_is_a_server_failure() {
     assert!(rows[1].detail.contains("without writing a game log"), "{}", rows[1].detail);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_team_that_never_connects_ends_its_match_at_the_timeout_with_a_row() {
+    let dir = temp_dir("server-runner-timeout");
+    // A server that waits for players who never come, as auto mode does.
+    let mut waiting = ServerMatch::new(&stand_in_server(30.0, "true"), ["true", "sleep 30"], ["A", "B"], 1, dir.join("m0"));
+    waiting.timeout = Duration::from_secs(2);
+    let crash = ServerMatch::new(&stand_in_server(30.0, "true"), ["true", "exit 4"], ["A", "B"], 2, dir.join("m1"));
+    let rows = play_server_matches(&[waiting, crash], 2, &|_, _| true);
+    assert_eq!(rows[0].status, ServerMatchStatus::Timeout);
+    let d = &rows[0].detail;
+    assert!(d.contains("the right team's command was still running") && d.contains("the left team's command had ended (exit code 0)"), "{d}");
+    assert!(d.contains("waits for all 22 players"), "{d}");
+    assert_eq!(rows[1].status, ServerMatchStatus::RightCrashed, "{:?}", rows[1]);
+    assert!(rows[1].detail.contains("exit code 4"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
