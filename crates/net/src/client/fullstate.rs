@@ -282,3 +282,52 @@ mod tests {
         }
     }
 }
+
+/// The start of a fullstate, `(fullstate T (pmode M) (vmode Q W) (count ...)`:
+/// what differs between the fullstates a team's players get in one cycle.
+/// A team reads one whole fullstate per cycle and only this of the others.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FullstateHead {
+    pub time: u32,
+    /// The receiver's kick dash turn catch move turn_neck change_view say change_focus.
+    pub count: [u32; 9],
+}
+
+impl FullstateHead {
+    /// Reads the head of a fullstate datagram without parsing the rest.
+    pub fn read(bytes: &[u8]) -> Result<Self, MessageError> {
+        let text = super::sexp::datagram_text(bytes);
+        let rest = text.strip_prefix(b"(fullstate ").ok_or_else(|| bad("`(fullstate T`"))?;
+        let ascii = |b: &[u8]| std::str::from_utf8(b).ok().map(str::to_owned);
+        let end = rest.iter().position(|&c| c == b' ').ok_or_else(|| bad("the cycle"))?;
+        let time = ascii(&rest[..end]).and_then(|t| t.parse::<u32>().ok()).ok_or_else(|| bad("the cycle"))?;
+        let at = rest.windows(7).position(|w| w == b"(count ").ok_or_else(|| bad("`(count ...)`"))?;
+        let body = &rest[at + 7..];
+        let close = body.iter().position(|&c| c == b')').ok_or_else(|| bad("`)` closing `(count ...)`"))?;
+        let words = ascii(&body[..close]).ok_or_else(|| bad("counters"))?;
+        let mut count = [0u32; 9];
+        let mut n = 0;
+        for (c, w) in count.iter_mut().zip(words.split_ascii_whitespace()) {
+            *c = w.parse().map_err(|_| bad("counters"))?;
+            n += 1;
+        }
+        if n == 0 {
+            return Err(bad("counters"));
+        }
+        Ok(FullstateHead { time, count })
+    }
+}
+
+#[cfg(test)]
+mod head_tests {
+    use super::*;
+
+    #[test]
+    fn the_head_agrees_with_the_whole_message() {
+        let msg = b"(fullstate 2 (pmode kick_off_l) (vmode high normal) (count 3 0 7 0 1 0 0 0 4) (arm (movable 2) (expires 17) (target 5 0) (count 1)) (score 0 0) ((b) 0 0 0 0))\0";
+        assert_eq!(FullstateHead::read(msg).unwrap(), FullstateHead { time: 2, count: [3, 0, 7, 0, 1, 0, 0, 0, 4] });
+        for broken in [&b"(fullstate x (count 1))"[..], b"(fullstate 2 (pmode play_on))", b"(fullstate 2 (count a b))", b"(fullstate 2 (count 1 2", b"(see 2)"] {
+            assert!(FullstateHead::read(broken).is_err(), "{}", String::from_utf8_lossy(broken));
+        }
+    }
+}

@@ -22,7 +22,7 @@ mod view;
 
 pub use command::{command_count, command_text};
 pub use error::{fullstate_param, ClientError};
-pub use fullstate::{Fullstate, FullstatePlayer};
+pub use fullstate::{Fullstate, FullstateHead, FullstatePlayer};
 pub use message::{parse_message, play_mode_of, MessageError, RefereeCall, SenseBody, ServerMessage};
 pub use session::{connect_team, ConnectOptions, ConnectReport, MAX_DATAGRAM};
 pub use view::TeamView;

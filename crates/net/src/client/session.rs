@@ -12,7 +12,7 @@
 
 use super::command::{command_count, command_text};
 use super::error::ClientError;
-use super::fullstate::Fullstate;
+use super::fullstate::FullstateHead;
 use super::message::{parse_message, RefereeCall, SenseBody, ServerMessage};
 use super::view::TeamView;
 use goalmine_core::{PlayMode, PlayerId, PlayerType, Profile, Side};
@@ -107,7 +107,10 @@ pub struct ConnectReport {
 struct Slot {
     id: PlayerId,
     socket: UdpSocket,
-    fullstate: Option<Box<Fullstate>>,
+    /// The last fullstate as it came, and its head (read at once; the rest
+    /// is read for one player per cycle: the others' differ only in the head).
+    fullstate: Vec<u8>,
+    head: Option<FullstateHead>,
     /// The fullstate arrived since this player last answered.
     fresh: bool,
     sense: SenseBody,
@@ -187,7 +190,8 @@ pub fn connect_team(opts: &ConnectOptions, make_team: impl FnOnce(Side) -> Team)
         slots.push(Slot {
             id: PlayerId::new(s, given),
             socket,
-            fullstate: None,
+            fullstate: Vec::with_capacity(MAX_DATAGRAM),
+            head: None,
             fresh: false,
             sense: SenseBody::default(),
             senses_without_fullstate: 0,
@@ -312,11 +316,23 @@ impl<'a> Game<'a> {
 
     fn on_datagram(&mut self, slots: &mut [Slot], i: usize, bytes: &[u8]) -> Result<(), ClientError> {
         let slot = &mut slots[i];
-        let msg = parse_message(bytes).map_err(|e| ClientError::BadMessage {
+        let bad = |e: super::message::MessageError| ClientError::BadMessage {
             unum: slot.id.unum,
             detail: e.to_string(),
             message: String::from_utf8_lossy(&bytes[..bytes.len().min(200)]).into_owned(),
-        })?;
+        };
+        if bytes.starts_with(b"(fullstate ") {
+            let head = FullstateHead::read(bytes).map_err(bad)?;
+            self.time = head.time;
+            slot.senses_without_fullstate = 0;
+            slot.head = Some(head);
+            slot.fullstate.clear();
+            slot.fullstate.extend_from_slice(bytes);
+            slot.fresh = true;
+            self.first_fresh.get_or_insert_with(Instant::now);
+            return Ok(());
+        }
+        let msg = parse_message(bytes).map_err(bad)?;
         match msg {
             // Every player gets the same lines; the first player's are read.
             ServerMessage::ParamLine(line) if *self.params_from.get_or_insert(i) == i => {
@@ -330,13 +346,6 @@ impl<'a> Game<'a> {
                 if slot.senses_without_fullstate > FULLSTATE_GRACE {
                     return Err(ClientError::NoFullstate { side: self.side });
                 }
-            }
-            ServerMessage::Fullstate(fs) => {
-                self.time = fs.time;
-                slot.senses_without_fullstate = 0;
-                slot.fullstate = Some(fs);
-                slot.fresh = true;
-                self.first_fresh.get_or_insert_with(Instant::now);
             }
             ServerMessage::Referee { call, .. } => match call {
                 RefereeCall::Mode(PlayMode::TimeOver) => self.finished = true,
@@ -371,10 +380,20 @@ impl<'a> Game<'a> {
     fn answer(&mut self, slots: &mut [Slot]) -> Result<(), ClientError> {
         self.first_fresh = None;
         let ready = self.ready();
-        let newest = slots.iter().filter(|s| s.fresh).filter_map(|s| s.fullstate.as_deref()).max_by_key(|f| f.time);
+        let newest = slots.iter().filter(|s| s.fresh).filter_map(|s| s.head.map(|h| (h.time, s))).max_by_key(|(t, _)| *t).map(|(_, s)| s);
         let have_frame = match (ready, newest) {
-            (true, Some(fs)) => {
-                self.view.step(fs);
+            (true, Some(s)) => {
+                let detail = match parse_message(&s.fullstate) {
+                    Ok(ServerMessage::Fullstate(fs)) => Ok(fs),
+                    Ok(_) => Err("a fullstate".to_string()),
+                    Err(e) => Err(e.to_string()),
+                };
+                let fs = detail.map_err(|detail| ClientError::BadMessage {
+                    unum: s.id.unum,
+                    detail,
+                    message: String::from_utf8_lossy(&s.fullstate[..s.fullstate.len().min(200)]).into_owned(),
+                })?;
+                self.view.step(&fs);
                 true
             }
             _ => false,
@@ -382,8 +401,8 @@ impl<'a> Game<'a> {
         if have_frame {
             self.score = self.view.frame().score;
             for s in slots.iter() {
-                if let Some(fs) = s.fullstate.as_deref().filter(|_| s.fresh) {
-                    self.view.own_counters(s.id, fs.count, s.sense.tackle_count);
+                if let Some(h) = s.head.filter(|_| s.fresh) {
+                    self.view.own_counters(s.id, h.count, s.sense.tackle_count);
                 }
             }
             self.cycles_answered += 1;

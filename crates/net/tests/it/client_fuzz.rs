@@ -1,6 +1,6 @@
 //! The client's parsers on any bytes: an answer or an error, never a panic.
 
-use goalmine_net::client::{parse_message, ServerMessage};
+use goalmine_net::client::{parse_message, FullstateHead, ServerMessage};
 use proptest::prelude::*;
 
 const REAL: &[&str] = &[
@@ -19,6 +19,9 @@ proptest! {
     #[test]
     fn any_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..600)) {
         let _ = parse_message(&bytes);
+        let mut fs = b"(fullstate ".to_vec();
+        fs.extend_from_slice(&bytes);
+        let _ = FullstateHead::read(&fs);
     }
 
     #[test]
@@ -30,6 +33,7 @@ proptest! {
         }
         b.truncate(cut.max(1));
         let _ = parse_message(&b);
+        let _ = FullstateHead::read(&b);
         // A param line parsed here still goes through the log crate's reader.
         if let Ok(ServerMessage::ParamLine(line)) = parse_message(&b) {
             let _ = goalmine_log::read_param_line(&line, &mut goalmine_log::Header::default());
