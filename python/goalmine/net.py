@@ -21,7 +21,8 @@ if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = ["ConnectReport", "ServerMatch", "ServerMatchRow", "connect_team", "match_spec", "parse_players",
-           "mined_shots", "play_server_matches", "tournament_rows", "serve_command", "server_log_dir", "team_command", "team_report"]
+           "mined_shots", "play_server_matches", "tournament_rows", "serve_command", "server_log_dir", "team_command",
+           "team_report"]
 
 
 @dataclass(frozen=True)

@@ -67,13 +67,24 @@ ServerOpt = Annotated[str, typer.Option(
          "its players as UDP clients.")]
 ServerCmdOpt = Annotated[str | None, typer.Option(
     help="Any server program instead, e.g. 'rcssserver server::synch_mode=true'. Placeholders {port} "
-         "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time} {kick_off_wait}; without {port}, rcssserver's "
-         "options are appended (ports, auto_mode, log dirs, fullstate for goalmine's sides).")]
+         "{coach_port} {olcoach_port} {log_dir} {seed} {world_seed} {half_time} {kick_off_wait}; without {port}, "
+         "rcssserver's options are appended (ports, auto_mode, log dirs, fullstate for goalmine's sides).")]
 TeamCmdOpt = Annotated[str | None, typer.Option(
     help="Start command of any team, placeholders {host} {port} {coach_port} {olcoach_port} {team} {seed} (the "
          "three ports are consecutive), e.g. '~/helios-base/build/bin/start.sh -h {host} -p {port} -t {team}' "
          "(default: goalmine team connect).")]
 TimeoutOpt = Annotated[float, typer.Option(min=1.0, help="Seconds a match through a server may take.")]
+
+
+def standings_table(table: Any, title: str) -> Table:
+    """A tournament's standings (``goalmine.play.standings``) as a table."""
+    t = Table(title=title)
+    for col in ("team", "played", "W", "D", "L", "GF", "GA", "GD", "shots", "catches", "points"):
+        t.add_column(col, justify="left" if col == "team" else "right")
+    for row in table.itertuples(index=False):
+        t.add_row(str(row.team), str(row.played), str(row.won), str(row.drawn), str(row.lost), str(row.goals_for),
+                  str(row.goals_against), str(row.goal_diff), str(row.shots), str(row.catches), str(row.points))
+    return t
 
 
 def through_server(server: str, server_cmd: str | None, left_cmd: str | None, right_cmd: str | None) -> bool:
@@ -149,13 +160,8 @@ def server_tournament(names: list[str], output: Path, rounds: int, workers: int,
     if as_json:
         typer.echo(table.to_json(orient="records"))
     else:
-        t = Table(title=f"{int((frame.status == 'ok').sum())}/{len(frame)} matches through a server, base seed {seed}")
-        for col in ("team", "played", "W", "D", "L", "GF", "GA", "GD", "shots", "catches", "points"):
-            t.add_column(col, justify="left" if col == "team" else "right")
-        for row in table.itertuples(index=False):
-            t.add_row(str(row.team), str(row.played), str(row.won), str(row.drawn), str(row.lost), str(row.goals_for),
-                      str(row.goals_against), str(row.goal_diff), str(row.shots), str(row.catches), str(row.points))
-        out.print(t)
+        ok = int((frame.status == "ok").sum())
+        out.print(standings_table(table, f"{ok}/{len(frame)} matches through a server, base seed {seed}"))
     print_server_failures(rows)
     err.print(f"wrote {output} ({len(frame)} matches); logs in {directory}", highlight=False)
     if shots_out is not None and shots is not None:

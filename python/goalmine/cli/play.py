@@ -10,7 +10,8 @@ import typer
 from rich.table import Table
 
 from goalmine.cli.app import PROFILE_HELP, app, comma_list, err, out, run, workers_or_default
-from goalmine.cli.net import ServerCmdOpt, ServerOpt, TeamCmdOpt, TimeoutOpt, server_match, server_tournament, through_server
+from goalmine.cli.net import (ServerCmdOpt, ServerOpt, TeamCmdOpt, TimeoutOpt, server_match, server_tournament,
+                              standings_table, through_server)
 from goalmine.cli.progress import bars, step
 
 if TYPE_CHECKING:
@@ -142,13 +143,7 @@ def tournament_cmd(
     if as_json:
         typer.echo(table.to_json(orient="records"))
     else:
-        t = Table(title=f"{len(matches)} matches, {rounds} round(s), base seed {seed}")
-        for col in ("team", "played", "W", "D", "L", "GF", "GA", "GD", "shots", "catches", "points"):
-            t.add_column(col, justify="left" if col == "team" else "right")
-        for row in table.itertuples(index=False):
-            t.add_row(str(row.team), str(row.played), str(row.won), str(row.drawn), str(row.lost), str(row.goals_for),
-                      str(row.goals_against), str(row.goal_diff), str(row.shots), str(row.catches), str(row.points))
-        out.print(t)
+        out.print(standings_table(table, f"{len(matches)} matches, {rounds} round(s), base seed {seed}"))
     err.print(f"wrote {output} ({len(frame)} matches)", highlight=False)
     if shots is not None and live is not None:
         shots_path, blocked_path = data.write_shots(live.shots, shots, live.blocked)
