@@ -92,3 +92,29 @@ def test_team_commands_need_a_server(runner: CliRunner) -> None:
     result = runner.invoke(app, ["match", "--left", "mid", "--right", "mid", "--left-cmd", "true"])
     assert result.exit_code != 0
     assert "need a server" in result.output
+
+
+
+def _scripted_server(sock: socket.socket, players: int) -> None:
+    """Answers each init from a socket of its own, then ends the game: what a player learns at the least."""
+    for unum in range(1, players + 1):
+        _, addr = sock.recvfrom(8192)
+        own = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        own.bind(("127.0.0.1", 0))
+        own.sendto(f"(init l {unum} before_kick_off)\0".encode(), addr)
+        own.sendto(b"(hear 0 referee time_over)\0", addr)
+
+
+def test_team_connect_json_against_a_scripted_server(runner: CliRunner) -> None:
+    import threading
+
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.bind(("127.0.0.1", 0))
+    server = threading.Thread(target=_scripted_server, args=(sock, 3))
+    server.start()
+    result = runner.invoke(app, ["team", "connect", "--preset", "mid", "--team-name", "Scripted", "--port",
+                                 str(sock.getsockname()[1]), "--players", "1-3", "--json"])
+    server.join()
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output.splitlines()[-1])
+    assert report["unums"] == [1, 2, 3] and report["side"] == "l" and report["finished"] is True

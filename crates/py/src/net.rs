@@ -15,7 +15,8 @@ fn report_dict<'py>(py: Python<'py>, r: &ConnectReport) -> PyResult<Bound<'py, P
     let d = PyDict::new(py);
     d.set_item("side", r.side.letter().to_string())?;
     d.set_item("team_name", &r.team_name)?;
-    d.set_item("unums", r.unums.clone())?;
+    // As a list of ints (a Vec<u8> would become bytes).
+    d.set_item("unums", r.unums.iter().map(|&u| u32::from(u)).collect::<Vec<u32>>())?;
     d.set_item("synch", r.synch)?;
     d.set_item("time", r.time)?;
     d.set_item("cycles_answered", r.cycles_answered)?;
