@@ -65,6 +65,8 @@ def test_the_default_team_command_is_goalmine_team_connect() -> None:
     other = net.match_spec("inproc", "rcssserver server::synch_mode=true", "mid", "helios", 7, Path("/tmp/x"),
                            right_cmd="./start.sh -h {host} -p {port} -t {team}")
     assert other.fullstate == (True, False) and other.right_cmd.startswith("./start.sh")
+    helios_in_serve = net.match_spec("serve", None, "helios", "mid", 7, Path("/tmp/x"), left_cmd="./start.sh")
+    assert "--fullstate-r" in helios_in_serve.server_cmd and "--fullstate-l" not in helios_in_serve.server_cmd
     with pytest.raises(ValueError, match="server"):
         net.match_spec("nope", None, "mid", "mid", 7, Path("/tmp/x"))
 

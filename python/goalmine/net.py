@@ -92,13 +92,14 @@ def team_command(preset: str, policy: str | None = None) -> str:
     return cmd + (f" --policy {shlex.quote(policy)}" if policy else "")
 
 
-def serve_command(profile: str = "v19", half_time: bool = False) -> str:
-    """``goalmine serve`` in synch and auto mode, fullstate to both sides, logs into the match directory, the world
-    seeded and the kick-off timed as in the in-process match of the same seed."""
+def serve_command(profile: str = "v19", half_time: bool = False, fullstate: tuple[bool, bool] = (True, True)) -> str:
+    """``goalmine serve`` in synch and auto mode, logs into the match directory, the world seeded and the kick-off
+    timed as in the in-process match of the same seed; fullstate only to the sides that play from it (goalmine's
+    team), so that another team plays on what it sees."""
+    flags = "".join(f" --fullstate-{s}" for s, on in zip("lr", fullstate) if on)
     cmd = (f"{goalmine_command()} serve --port {{port}} --coach-port {{coach_port}} --olcoach-port {{olcoach_port}} "
-           f"--synch --auto --kick-off-wait {{kick_off_wait}} --fullstate-l --fullstate-r --seed {{world_seed}} "
-           f"--log {{log_dir}} "
-           f"--profile {shlex.quote(profile)}")
+           f"--synch --auto --kick-off-wait {{kick_off_wait}}{flags} --seed {{world_seed}} "
+           f"--log {{log_dir}} --profile {shlex.quote(profile)}")
     return cmd + (" --half-time {half_time}" if half_time else "")
 
 
@@ -155,7 +156,8 @@ def match_spec(server: str, server_cmd: str | None, left: str, right: str, seed:
     """A match of presets ``left``/``right`` (or any team commands) on ``server`` (``serve``) or ``server_cmd``."""
     if server_cmd is None and server != "serve":
         raise ValueError(f"server {server!r}: expected one of {', '.join(SERVER_CHOICES)}, or a --server-cmd")
-    template = server_cmd if server_cmd is not None else serve_command(profile, cycles is not None)
+    fullstate = (left_cmd is None, right_cmd is None)
+    template = server_cmd if server_cmd is not None else serve_command(profile, cycles is not None, fullstate)
     if names is None:
         names = (left, right) if left != right else (left, f"{right}-2")
     return ServerMatch(
@@ -163,7 +165,7 @@ def match_spec(server: str, server_cmd: str | None, left: str, right: str, seed:
         left_cmd=left_cmd or team_command(left, policies[0]),
         right_cmd=right_cmd or team_command(right, policies[1]),
         teams=names, seed=seed, dir=directory,
-        fullstate=(left_cmd is None, right_cmd is None), profile=profile, cycles=cycles, timeout=timeout)
+        fullstate=fullstate, profile=profile, cycles=cycles, timeout=timeout)
 
 
 def play_server_matches(matches: list[ServerMatch], workers: int = 1,

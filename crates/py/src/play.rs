@@ -238,7 +238,8 @@ pub fn play_tournament_shots<'py>(
     log_dir: Option<String>,
     gzip: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    use crate::mining::{live_dict, shot_table_dict, LiveMiner};
+    use crate::mining::{live_dict, shot_table_dict};
+    use goalmine_play::LiveMiner;
     use goalmine_mining::{Provenance, ShotTable};
 
     let presets = teams.iter().map(|t| preset("teams", t)).collect::<Result<Vec<_>, _>>()?;
@@ -270,8 +271,7 @@ pub fn play_tournament_shots<'py>(
             right_team: record.right.clone(),
             profile: profile_name.clone(),
         };
-        shots.extend(&miner.found.shots, &from);
-        blocked.extend(&miner.found.blocked, &from);
+        miner.add_to(&from, &mut shots, &mut blocked);
         matches.append(record_dict(py, record)?)?;
         let l = live_dict(py, miner, record.spec.index)?;
         l.set_item("index", record.spec.index)?;

@@ -10,3 +10,4 @@ mod soccer;
 mod tournament;
 mod experiment;
 mod server_runner;
+mod live;
