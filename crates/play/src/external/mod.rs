@@ -4,7 +4,9 @@
 //! helios-base's `start.sh`, ...).
 //!
 //! For each match the runner picks free UDP ports, starts the server, waits
-//! until its player port is bound, starts both teams, waits for the server
+//! until its player port is bound, starts the left team, then the right
+//! once the server has a socket for a left player (the first team in plays
+//! on the left), waits for the server
 //! to end (full time; `auto_mode` ends it) within a timeout, ends what it
 //! started (process groups, never by name), and finds the rcg/rcl the
 //! server wrote. A team that crashes or never connects ends its match with a
@@ -26,7 +28,7 @@ mod process;
 
 use crate::config::MatchSeeds;
 pub use logs::{MatchLogs, SideSeen};
-pub use process::{free_udp_port_triple, tail, udp_port_bound};
+pub use process::{free_udp_port_triple, group_sockets, tail, udp_port_bound};
 use process::{describe, Launched};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -60,6 +62,8 @@ pub struct ServerMatch {
     pub server_start_timeout: Duration,
     /// How long the teams may take to leave after the server ended.
     pub team_exit_grace: Duration,
+    /// How long the right team waits for the left's first player to be in.
+    pub team_start_wait: Duration,
 }
 
 impl ServerMatch {
@@ -76,6 +80,7 @@ impl ServerMatch {
             timeout: Duration::from_secs(600),
             server_start_timeout: Duration::from_secs(20),
             team_exit_grace: Duration::from_secs(5),
+            team_start_wait: Duration::from_secs(15),
         }
     }
 }
@@ -256,6 +261,7 @@ pub fn play_server_match(m: &ServerMatch, index: usize, cancel: &AtomicBool) -> 
         }
         std::thread::sleep(Duration::from_millis(20));
     }
+    let server_sockets = group_sockets(procs[0].pid());
     for (side, role) in [(0, "left"), (1, "right")] {
         match Launched::start(role, &team_command(m, side, ports), &m.dir) {
             Ok(p) => procs.push(p),
@@ -263,6 +269,21 @@ pub fn play_server_match(m: &ServerMatch, index: usize, cancel: &AtomicBool) -> 
                 row.status = if side == 0 { ServerMatchStatus::LeftCrashed } else { ServerMatchStatus::RightCrashed };
                 row.detail = format!("cannot start the {role} team: {e}");
                 return finish(row, &mut procs);
+            }
+        }
+        if side == 0 {
+            // The first team in plays on the left: the right starts once the
+            // server has opened a socket for a left player, or the left's
+            // command has ended (a start script that put its players in the
+            // background, or one that failed: a row will say), or the wait is over.
+            let until = (Instant::now() + m.team_start_wait).min(started + m.timeout);
+            while group_sockets(procs[0].pid()) <= server_sockets
+                && Instant::now() < until
+                && procs[1].poll().is_none()
+                && procs[0].poll().is_none()
+                && !cancel.load(Ordering::Relaxed)
+            {
+                std::thread::sleep(Duration::from_millis(20));
             }
         }
     }

@@ -118,6 +118,28 @@ pub fn udp_port_bound(port: u16) -> bool {
     })
 }
 
+/// Open sockets of the processes in process group `pgid` (Linux: /proc).
+/// A server opens one per client at init (rcssserver, goalmine serve), so a
+/// rise shows that a team's first player is in.
+pub fn group_sockets(pgid: u32) -> usize {
+    let Ok(procs) = std::fs::read_dir("/proc") else { return 0 };
+    let mut count = 0;
+    for entry in procs.flatten() {
+        let name = entry.file_name();
+        let Some(pid) = name.to_str().filter(|n| n.bytes().all(|b| b.is_ascii_digit())) else { continue };
+        // Field 5 of stat is the process group; the command name (field 2) may hold blanks, so count after its `)`.
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else { continue };
+        let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+        if after.split_whitespace().nth(2).and_then(|g| g.parse::<u32>().ok()) != Some(pgid) {
+            continue;
+        }
+        if let Ok(fds) = std::fs::read_dir(format!("/proc/{pid}/fd")) {
+            count += fds.flatten().filter(|fd| std::fs::read_link(fd.path()).is_ok_and(|l| l.to_string_lossy().starts_with("socket:"))).count();
+        }
+    }
+    count
+}
+
 /// Three consecutive UDP ports free on this host right now, as rcssserver's
 /// defaults are (6000, 6001, 6002): team scripts such as helios-base's
 /// `start.sh` find the online coach at the player port + 2.
@@ -154,6 +176,19 @@ mod tests {
         assert!(!p.group_alive(), "no process of the group is left");
         assert!(p.output_tail(100).contains("started"));
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_groups_sockets_are_counted() {
+        let dir = std::env::temp_dir();
+        let code = "import socket,time; a=socket.socket(socket.AF_INET, socket.SOCK_DGRAM); b=socket.socket(socket.AF_INET, socket.SOCK_DGRAM); time.sleep(5)";
+        let mut p = Launched::start("sockets", &format!("python3 -c '{code}'"), &dir).unwrap();
+        let until = Instant::now() + Duration::from_secs(5);
+        while group_sockets(p.pid()) < 2 && Instant::now() < until {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        assert_eq!(group_sockets(p.pid()), 2);
+        p.kill_group(Duration::from_secs(1));
     }
 
     #[test]
