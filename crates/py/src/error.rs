@@ -5,6 +5,7 @@ use goalmine_core::ParamError;
 use goalmine_engine::EngineError;
 use goalmine_log::LogError;
 use goalmine_net::client::ClientError;
+use goalmine_net::server::ServeError;
 use goalmine_play::MatchError;
 use goalmine_replay::ReplayError;
 use pyo3::exceptions::PyRuntimeError;
@@ -29,11 +30,22 @@ pub enum Error {
     Replay(ReplayError),
     /// goalmine's team as a client of a server that failed or refused it.
     Client(ClientError),
+    /// `goalmine serve` could not listen or write its logs.
+    Serve(ServeError),
 }
 
 impl From<ClientError> for Error {
     fn from(e: ClientError) -> Self {
         Error::Client(e)
+    }
+}
+
+impl From<ServeError> for Error {
+    fn from(e: ServeError) -> Self {
+        match e {
+            ServeError::Param(p) => Error::Param(p),
+            other => Error::Serve(other),
+        }
     }
 }
 
@@ -125,6 +137,8 @@ impl Error {
             Error::Replay(e) => ("LogError", e.kind(), e.to_string()),
             Error::Client(e @ ClientError::Options(_)) => ("ParamError", e.kind(), e.to_string()),
             Error::Client(e) => ("NetError", e.kind(), e.to_string()),
+            Error::Serve(e @ ServeError::Log { .. }) => ("LogFileError", e.kind(), e.to_string()),
+            Error::Serve(e) => ("EngineError", e.kind(), e.to_string()),
         }
     }
 }

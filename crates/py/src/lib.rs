@@ -17,6 +17,7 @@ mod play;
 mod mining;
 mod net;
 mod replay;
+mod serve;
 mod view;
 
 use goalmine_core::{Profile, ServerParams};
@@ -134,6 +135,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(logs::log_info, m)?)?;
     m.add_function(wrap_pyfunction!(play::presets, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_match, m)?)?;
+    m.add_function(wrap_pyfunction!(serve::serve, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament, m)?)?;
     m.add_function(wrap_pyfunction!(play::play_tournament_shots, m)?)?;
     m.add_function(wrap_pyfunction!(play::bench_goalie, m)?)?;

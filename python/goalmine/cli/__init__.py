@@ -4,7 +4,8 @@
 :mod:`~goalmine.cli.progress` the one progress display. Each other module registers its commands:
 ``data`` (extract, analyze, log info), ``models`` (train, evaluate, export-cpp), ``play`` (presets,
 match, tournament, experiment), ``compare`` (compare, view), ``reproduce``, ``physics``
-(physics kick-noise and replay, bench goalie) and ``net`` (team connect; matches through a server). Each command imports the modules it needs (numpy,
+(physics kick-noise and replay, bench goalie), ``serve`` (the engine as an rcssserver) and ``net`` (team connect;
+matches through a server). Each command imports the modules it needs (numpy,
 pandas, pyarrow, matplotlib behind them) when it runs, so that every command starts at once.
 """
 
@@ -19,6 +20,7 @@ from goalmine.cli import data  # noqa: E402,F401
 from goalmine.cli import compare  # noqa: E402,F401
 from goalmine.cli import reproduce  # noqa: E402,F401
 from goalmine.cli import physics  # noqa: E402,F401
+from goalmine.cli import serve  # noqa: E402,F401
 from goalmine.cli import net  # noqa: E402,F401
 
 __all__ = ["app", "main"]

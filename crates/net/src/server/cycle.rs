@@ -21,8 +21,8 @@ const SYNCH_IDLE: Duration = Duration::from_millis(50);
 const POLL_SLEEP: Duration = Duration::from_micros(20);
 
 /// Collects the referee's calls of a step or a trainer action.
-struct CallSink<'a> {
-    calls: &'a mut Vec<(u32, u32, goalmine_engine::RefereeCall)>,
+pub(crate) struct CallSink<'a> {
+    pub calls: &'a mut Vec<(u32, u32, goalmine_engine::RefereeCall)>,
 }
 
 impl EventSink for CallSink<'_> {
@@ -34,6 +34,13 @@ impl EventSink for CallSink<'_> {
 }
 
 pub(crate) fn run(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
+    let start = Instant::now();
+    let r = run_loop(st, stop);
+    st.timing.wall = start.elapsed();
+    r
+}
+
+fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
     let mut frame = Frame::empty();
     let mut next_step = Instant::now() + step_interval(&st.world);
     let mut game_over_steps = 0i64;
@@ -61,9 +68,15 @@ pub(crate) fn run(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
                 }
                 continue;
             }
+            if st.connected() == 0 {
+                // Nobody to wait for: keep to 50 ms a cycle rather than spin.
+                idle(st, SYNCH_IDLE, stop)?;
+            }
+            auto_kick_off(st);
             sense(st);
             think_and_wait(st, stop)?;
         } else {
+            auto_kick_off(st);
             sense(st);
             while Instant::now() < next_step {
                 if stop() {
@@ -75,7 +88,6 @@ pub(crate) fn run(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
             }
             next_step += step_interval(&st.world);
         }
-        auto_kick_off(st);
         step(st, &mut frame);
     }
 }
@@ -102,11 +114,21 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
             st.send_to_player(i, b"(think)");
         }
     }
+    for who in [None, Some(goalmine_core::Side::Left), Some(goalmine_core::Side::Right)] {
+        let eye = match who {
+            None => st.trainer.as_ref().is_some_and(|c| c.eye),
+            Some(s) => st.olcoaches[s.index()].as_ref().is_some_and(|c| c.eye),
+        };
+        if eye {
+            st.send_to_coach(who, b"(think)");
+        }
+    }
     let start = Instant::now();
     let mut rounds = 0u32;
     loop {
         let got = st.receive_all()?;
-        let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done);
+        let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done)
+            || st.coach_conns().any(|c| c.eye && !c.done);
         if !waiting {
             return Ok(());
         }
@@ -125,13 +147,21 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
 }
 
 /// rcssserver's auto mode: kick off once the players are in and
-/// `kick_off_wait` cycles have passed in before_kick_off.
+/// `kick_off_wait` cycles have passed in before_kick_off. Checked after a
+/// step and before the sensors, so that the players see the kick-off mode
+/// before they act (as in-process matches do).
 fn auto_kick_off(st: &mut Stadium) {
     if !st.config.auto || st.world.play_mode != PlayMode::BeforeKickOff {
         return;
     }
     let wait = st.world.profile.server.kick_off_wait.max(0) as u32;
-    if st.world.referee.before_kick_off_steps >= wait && st.connected() > 0 && st.players_in() {
+    if st.all_in_at.is_none() && st.connected() > 0 && st.players_in() {
+        st.all_in_at = Some(st.world.stats.steps);
+    }
+    // kick_off_wait counts from when the players are in (the first half) and
+    // from the start of before_kick_off (every half).
+    let since_all_in = st.all_in_at.map_or(0, |at| st.world.stats.steps - at);
+    if st.world.referee.before_kick_off_steps >= wait && since_all_in >= u64::from(wait) && st.connected() > 0 {
         let mut sink = CallSink { calls: &mut st.calls };
         trainer::start(&mut st.world, &mut sink);
         announce_calls(st);
@@ -140,9 +170,13 @@ fn auto_kick_off(st: &mut Stadium) {
 
 /// The step, then the referee's calls, the logs and the slots' per-step state.
 fn step(st: &mut Stadium, frame: &mut Frame) {
+    let start = Instant::now();
+    st.flush_rcl();
     let commands: [goalmine_core::ClientCommand; 22] = std::array::from_fn(|i| st.slots[i].pending);
     let mut sink = CallSink { calls: &mut st.calls };
     goalmine_engine::step(&mut st.world, &commands, &mut sink);
+    st.timing.step += start.elapsed();
+    st.timing.cycles += 1;
     announce_calls(st);
     st.world.write_frame(frame);
     for (p, s) in frame.players.iter_mut().zip(&st.slots) {
@@ -152,13 +186,28 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
     }
     let f = &*frame;
     st.log(|r| r.on_frame(f));
+    if !st.monitors.is_empty() {
+        let mut msg = std::mem::take(&mut st.msg);
+        super::monitor::show(&mut msg, f, &st.world.team_names, None);
+        st.send_to_monitors(&msg);
+        st.msg = msg;
+    }
     for s in st.slots.iter_mut() {
         s.after_step();
+    }
+    st.to_hear = std::mem::take(&mut st.said);
+    st.coach_to_hear = std::mem::take(&mut st.coach_audio);
+    for c in st.coach_conns_mut() {
+        c.done = false;
     }
 }
 
 /// `(hear T referee MSG)` to every player, and the rcl's referee lines.
 pub(crate) fn announce_calls(st: &mut Stadium) {
+    if st.calls.is_empty() {
+        return;
+    }
+    st.flush_rcl();
     let calls = std::mem::take(&mut st.calls);
     for (time, stoppage, call) in &calls {
         let text = call.to_string();
@@ -170,13 +219,36 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
                 st.send_msg_to_player(i);
             }
         }
+        let msg = std::mem::take(&mut st.msg);
+        for side in [goalmine_core::Side::Left, goalmine_core::Side::Right] {
+            st.send_to_coach(Some(side), &msg);
+        }
+        st.msg = msg;
+        if st.trainer.as_ref().is_some_and(|t| t.ear) {
+            // The trainer hears the referee in another order (a server quirk).
+            st.msg.clear();
+            let _ = write!(st.msg, "(hear referee {time} {text})");
+            let msg = std::mem::take(&mut st.msg);
+            st.send_to_coach(None, &msg);
+            st.msg = msg;
+        }
     }
     st.calls = calls;
     st.calls.clear();
 }
 
-/// Each connected player's sensors for the state the last step left.
+/// Each connected player's sensors for the state the last step left:
+/// sense_body, fullstate, what it hears, then its synchronous see; then one
+/// cycle's worth of the asynchronous visual timer.
 fn sense(st: &mut Stadium) {
+    let start = Instant::now();
+    sense_untimed(st);
+    st.timing.sense += start.elapsed();
+}
+
+fn sense_untimed(st: &mut Stadium) {
+    // The players' part of fullstate is the same for every receiver: built once.
+    let mut cache: [Option<Vec<u8>>; 2] = [None, None];
     for i in 0..22 {
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
             continue;
@@ -184,8 +256,84 @@ fn sense(st: &mut Stadium) {
         body::sense_body(&mut st.msg, &st.world, &st.slots[i]);
         st.send_msg_to_player(i);
         if st.config.fullstate_for(st.slots[i].id.side) {
-            body::fullstate(&mut st.msg, &st.world, &st.slots, i);
+            let generation = usize::from(st.slots[i].version >= 18);
+            let players = cache[generation].get_or_insert_with(|| {
+                let mut b = std::mem::take(&mut st.fullstate_players[generation]);
+                body::fullstate_players(&mut b, &st.world, &st.slots, generation == 1);
+                b
+            });
+            body::fullstate_with(&mut st.msg, &st.world, &st.slots, i, players);
             st.send_msg_to_player(i);
+        }
+        hear(st, i);
+        if st.slots[i].synch_see {
+            let slot = &mut st.slots[i];
+            slot.see_counter += 1;
+            if slot.see_counter >= slot.view.synch_interval() {
+                slot.see_counter = 0;
+                send_see(st, i);
+            }
+        }
+    }
+    for (k, c) in cache.into_iter().enumerate() {
+        if let Some(b) = c {
+            st.fullstate_players[k] = b;
+        }
+    }
+    st.to_hear.clear();
+    st.coach_to_hear = Default::default();
+    for who in [None, Some(goalmine_core::Side::Left), Some(goalmine_core::Side::Right)] {
+        let eye = match who {
+            None => st.trainer.as_ref().is_some_and(|c| c.eye),
+            Some(s) => st.olcoaches[s.index()].as_ref().is_some_and(|c| c.eye),
+        };
+        if eye {
+            super::coach::see_global(&mut st.msg, &st.world, Some(&st.slots), false);
+            let msg = std::mem::take(&mut st.msg);
+            st.send_to_coach(who, &msg);
+            st.msg = msg;
+        }
+    }
+    // The asynchronous timer ticks every send_step / 4 (37.5 ms): 2 or 3 times a cycle.
+    let tick = (st.proto.send_step.max(4) as u64 * 2) / 4;
+    let before = st.visual_clock / tick;
+    st.visual_clock += st.world.profile.server.simulator_step.max(1) as u64 * 2;
+    for _ in before..st.visual_clock / tick {
+        async_visual(st);
+    }
+}
+
+/// What player `i` hears at this sense tick.
+fn hear(st: &mut Stadium, i: usize) {
+    if st.to_hear.is_empty() && st.coach_to_hear == Default::default() {
+        return;
+    }
+    let mut out = Vec::new();
+    super::audio::deliver(&st.world, &mut st.slots[i], &st.to_hear, &st.coach_to_hear, &st.proto, &mut st.sensor_rng, &mut out);
+    for m in &out {
+        st.send_to_player(i, m);
+    }
+}
+
+fn send_see(st: &mut Stadium, i: usize) {
+    super::see::see(&mut st.msg, &st.world, &st.slots, i, &st.landmarks, &st.obs, &mut st.sensor_rng);
+    st.send_msg_to_player(i);
+}
+
+/// One tick of the asynchronous visual timer: a see every 2/4/8 ticks
+/// (narrow/normal/wide, high quality; half that in low quality).
+fn async_visual(st: &mut Stadium) {
+    for i in 0..22 {
+        let slot = &mut st.slots[i];
+        if slot.synch_see || slot.socket.is_none() || !st.world.players[i].enabled {
+            continue;
+        }
+        let ticks = 2u32 << (slot.view.synch_interval() - 1).min(2);
+        let ticks = if st.world.players[i].view_quality == goalmine_core::ViewQuality::Low { ticks / 2 } else { ticks };
+        slot.see_counter += 1;
+        if slot.see_counter >= ticks {
+            slot.see_counter = 0;
+            send_see(st, i);
         }
     }
 }

@@ -6,15 +6,24 @@
 //! * [`init`]: `init`, `reconnect`, `dispinit` and their error replies;
 //! * [`player`]: a player slot and the execution of its commands;
 //! * [`body`]: `sense_body` and `fullstate`;
-//! * the cycle: [`stadium`] (clients, receiving) and `cycle` (timing,
+//! * [`see`]: the visual sensor; [`audio`]: hear of says;
+//! * [`coach`]: the trainer's and online coaches' commands, see_global;
+//! * [`monitor`]: the monitor protocol v5 (`show` after every step);
+//! * the cycle: `stadium` (players, receiving), `staff` (trainer, coaches,
+//!   monitors) and `cycle` (timing,
 //!   synch mode, the step, the sensors, the logs).
 
+pub mod audio;
 pub mod body;
+pub mod coach;
 mod cycle;
 pub mod init;
+pub mod monitor;
 pub mod params;
 pub mod player;
+pub mod see;
 pub mod socket;
+mod staff;
 mod stadium;
 
 pub use params::{ObservationLengths, ProtocolParams};
@@ -117,7 +126,23 @@ pub struct ServeReport {
     pub missed_cycles: u64,
     /// Datagrams received from clients (all ports).
     pub datagrams: u64,
+    pub timing: CycleTiming,
     pub log: Option<RecordedFiles>,
+}
+
+/// Where the server's time went (wall clock; measured around each part).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CycleTiming {
+    /// Engine steps taken.
+    pub cycles: u64,
+    /// In the engine's step (commands, movement, referee, stamina).
+    pub step: std::time::Duration,
+    /// Building and sending sense_body, fullstate, hear, see, see_global.
+    pub sense: std::time::Duration,
+    /// Reading and executing client datagrams (read calls that found something).
+    pub receive: std::time::Duration,
+    /// The whole run, waiting for clients included.
+    pub wall: std::time::Duration,
 }
 
 /// What can stop the server.

@@ -224,7 +224,14 @@ fn eleven_players_join_on_their_own_sockets_and_answer_every_think() {
     assert_eq!(report.commands_sent as usize, received, "every command sent arrived");
     for p in &server.players {
         let mut buf = [0u8; 64];
-        let len = p.socket.recv(&mut buf).unwrap();
+        // A time_over that reached a socket the team had closed comes back as
+        // a refused datagram, reported once by the next receive.
+        let len = loop {
+            match p.socket.recv(&mut buf) {
+                Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue,
+                r => break r.unwrap(),
+            }
+        };
         assert_eq!(text(&buf[..len]), "(bye)");
     }
 }

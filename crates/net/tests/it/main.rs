@@ -2,8 +2,15 @@
 //! small raw clients; goalmine's client against a scripted server; the two
 //! together over loopback UDP.
 
-mod harness;
+mod bad_input;
+mod coach;
+mod determinism;
+mod fullstate;
+mod fuzz;
 mod handshake;
+mod monitor;
+mod harness;
+mod see;
 mod synch;
 mod client_fake_server;
 mod client_fuzz;
