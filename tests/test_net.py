@@ -120,3 +120,16 @@ def test_team_connect_json_against_a_scripted_server(runner: CliRunner) -> None:
     assert result.exit_code == 0, result.output
     report = json.loads(result.output.splitlines()[-1])
     assert report["unums"] == [1, 2, 3] and report["side"] == "l" and report["finished"] is True
+
+
+@pytest.mark.slow
+def test_match_through_goalmine_serve_end_to_end(runner: CliRunner, tmp_path: Path) -> None:
+    """`goalmine match --server serve`: goalmine serve and two `goalmine team connect` processes, the log mined."""
+    result = runner.invoke(app, ["match", "--left", "strong", "--right", "novice", "--seed", "2", "--cycles", "200",
+                                 "--server", "serve", "--log", str(tmp_path), "--json"])
+    assert result.exit_code == 0, result.output
+    row = json.loads(result.output.splitlines()[0])
+    assert row["status"] == "ok" and row["cycles"] == 200 and row["players"] == [11, 11]
+    assert row["log_teams"] == ["strong", "novice"] and row["rcl"] is not None
+    reports = [net.team_report(row["left_output"]), net.team_report(row["right_output"])]
+    assert [r["side"] for r in reports if r] == ["l", "r"] and all(r and r["finished"] for r in reports)
