@@ -13,10 +13,11 @@ fn mid_pair(seed: u64) -> (Team, Team) {
 
 #[test]
 fn full_mid_vs_mid_matches_look_like_soccer() {
-    // Six matches with fixed seeds: goalies that save long shots as real ones
-    // do leave ~0.5 goals per mid match (shots from 20-28 m), so two matches
-    // may well both end 0-0; six give ~3 goals.
+    // Six matches with fixed seeds. Real HELIOS matches have 6.5 goals, ~17
+    // shots, ~5 catches and ~40 tackles; mid vs mid over 100 matches has
+    // 3.9 goals, 14.8 shots, 6.5 catches and 60 won tackles (BENCHMARKS.md).
     let (mut goals, mut shots, mut catches, mut kick_ins, mut goal_kicks, mut corners) = (0, 0, 0, 0, 0, 0);
+    let mut tackles = 0;
     let mut longest = 0;
     for seed in 11..=16 {
         let (mut l, mut r) = mid_pair(seed);
@@ -27,6 +28,7 @@ fn full_mid_vs_mid_matches_look_like_soccer() {
         goals += w.score[0] + w.score[1];
         shots += l.take_intents().len() + r.take_intents().len();
         catches += tally.catches[0] + tally.catches[1];
+        tackles += tally.tackles[0] + tally.tackles[1];
         kick_ins += tally.count(|m| matches!(m, PlayMode::KickInL | PlayMode::KickInR));
         goal_kicks += tally.count(|m| matches!(m, PlayMode::GoalKickL | PlayMode::GoalKickR));
         corners += tally.count(|m| matches!(m, PlayMode::CornerKickL | PlayMode::CornerKickR));
@@ -35,11 +37,13 @@ fn full_mid_vs_mid_matches_look_like_soccer() {
         assert!(l.stats().possession_cycles > 200 && r.stats().possession_cycles > 200);
     }
     let summary = format!(
-        "goals {goals} shots {shots} catches {catches} kick-ins {kick_ins} goal kicks {goal_kicks} corners {corners} still {longest}"
+        "goals {goals} shots {shots} catches {catches} tackles {tackles} kick-ins {kick_ins} goal kicks {goal_kicks} corners {corners} still {longest}"
     );
-    assert!(goals >= 1, "{summary}");
-    assert!(shots >= 6 && shots as u32 >= goals, "{summary}");
-    assert!(catches >= 1, "{summary}");
+    assert!(goals >= 6, "{summary}");
+    assert!(shots >= 36 && shots as u32 >= goals, "{summary}");
+    assert!(catches >= 6, "{summary}");
+    // Defenders win the ball by tackling, as real ones do (>= 15 a match).
+    assert!(tackles >= 90, "{summary}");
     assert!(kick_ins >= 4 && goal_kicks + corners >= 2, "{summary}");
     // Nobody freezes in play for long (a player at its formation spot may idle a little).
     assert!(longest < 400, "{summary}");

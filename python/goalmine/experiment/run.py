@@ -37,8 +37,9 @@ import numpy as np
 import pandas as pd
 
 from goalmine import _core
-from goalmine import experiment
 from goalmine.errors import NetError
+from goalmine.experiment.results import write_results
+from goalmine.experiment.schedule import paired_seeds
 from goalmine.play import default_workers
 
 __all__ = ["ROW_COLUMNS", "policy_label", "run_experiment", "run_experiment_server", "run_and_write"]
@@ -82,7 +83,7 @@ def run_experiment(
     policy (``kind="invalid_policy"``, naming the model file and the problem),
     preset, profile or match count.
     """
-    schedule = experiment.paired_seeds(matches, seed)
+    schedule = paired_seeds(matches, seed)
     n_workers = default_workers() if workers is None else workers
     raw = _core.play_experiment(a, b, schedule, team=team, profile=profile, workers=n_workers, progress=progress,
                                 cycles=cycles)
@@ -119,7 +120,7 @@ def run_experiment_server(
     (``finished`` is true only for ``ok``)."""
     from goalmine import net
 
-    schedule = experiment.paired_seeds(matches, seed)
+    schedule = paired_seeds(matches, seed)
     names = {"a": f"{team[:12]}-a", "b": f"{team[:12]}-b"}
     specs = []
     for i, (_pair, match_seed, a_side) in enumerate(schedule):
@@ -187,5 +188,5 @@ def run_and_write(
         "base_seed": seed, "schedule": "goalmine.experiment.paired_seeds", "team": team, "profile": profile,
         "a": a, "b": b, "cycles": cycles, "server": server_cmd or server,
     }
-    results = experiment.write_results(rows, out_dir, policy_label(a), policy_label(b), seeds_info)
+    results = write_results(rows, out_dir, policy_label(a), policy_label(b), seeds_info)
     return rows, results
