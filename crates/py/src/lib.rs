@@ -16,6 +16,7 @@ mod frames;
 mod logs;
 mod play;
 mod mining;
+mod net;
 mod replay;
 mod serve;
 mod view;
@@ -148,5 +149,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(features::kok_variables, m)?)?;
     m.add_function(wrap_pyfunction!(view::shot_views, m)?)?;
     m.add_function(wrap_pyfunction!(view::score_features, m)?)?;
+    m.add_function(wrap_pyfunction!(net::connect_team, m)?)?;
+    m.add_function(wrap_pyfunction!(net::play_server_matches, m)?)?;
+    m.add_function(wrap_pyfunction!(net::tournament_schedule, m)?)?;
     Ok(())
 }
