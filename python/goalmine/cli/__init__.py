@@ -4,7 +4,8 @@
 :mod:`~goalmine.cli.progress` the one progress display. Each other module registers its commands:
 ``play`` (presets, match, tournament, experiment), ``models`` (train, evaluate, export-cpp),
 ``data`` (extract, analyze, log info), ``compare`` (compare, view), ``reproduce`` and ``physics``
-(physics kick-noise and replay, bench goalie), ``serve`` (the engine as an rcssserver).
+(physics kick-noise and replay, bench goalie), ``serve`` (the engine as an rcssserver) and ``net``
+(team connect; the server options of match, tournament and experiment).
 
 Start-up time is part of the interface (BENCHMARKS.md, "Command-line start-up"): this package
 imports nothing until :func:`main` knows what was asked. ``goalmine version`` is answered without
@@ -32,7 +33,7 @@ def version_line() -> str:
 def load() -> Any:
     """The typer app with every command registered (``goalmine --help`` lists them in this order)."""
     # Each import registers its commands, in this order.
-    from goalmine.cli import play, models, data, compare, reproduce, physics, serve  # noqa: F401,I001
+    from goalmine.cli import play, models, data, compare, reproduce, physics, serve, net  # noqa: F401,I001
     from goalmine.cli.app import app
 
     # Importing the submodule `goalmine.cli.app` bound the package's name `app` to it; the name
@@ -49,7 +50,7 @@ COMMAND_MODULES = {
     "train": "models", "evaluate": "models", "export-cpp": "models",
     "extract": "data", "analyze": "data", "log": "data",
     "compare": "compare", "view": "compare", "reproduce": "reproduce",
-    "physics": "physics", "bench": "physics", "serve": "serve",
+    "physics": "physics", "bench": "physics", "serve": "serve", "team": "net",
 }
 
 
