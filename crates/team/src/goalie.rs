@@ -244,8 +244,9 @@ impl Team {
     }
 
     /// One step to the guard point: a short way with an angled dash, the
-    /// body kept on the ball (the next shot then needs no turn) and the power
-    /// cut so as to stop there; far, or facing away, turn and run.
+    /// body kept as it is (the next shot then needs no turn) and the push
+    /// cut so as to come to rest there; far, or facing away from the ball,
+    /// turn and run.
     fn guard_step(&self, obs: &Observation<'_>, k: usize, target: Vec2, power: f64, tolerance: f64) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
         let to = target - (me.pos + me.vel);
@@ -253,12 +254,15 @@ impl Team {
         if !obs.profile.rules.dash_with_direction || to.norm() > 5.0 || !facing {
             return self.go_to(obs, k, target, power, tolerance);
         }
-        let dir = normalize_angle(to.angle() - me.body);
+        let motion = self.model.as_ref()?.motion(me.player_type);
+        // Far from it, the push that lands there next cycle (the quickest);
+        // on the last half metre the push whose drift ends there.
+        let push = if to.norm() > 0.5 { to } else { (target - me.pos) * (1.0 - motion.decay) - me.vel };
+        let dir = normalize_angle(push.angle() - me.body);
         let pt = self.ptype(obs, k);
         let sp = &obs.profile.server;
-        let rate = self.model.as_ref()?.motion(me.player_type).dash_rate(dir).max(1e-3);
-        let per_power = rate * pt.dash_power_rate * me.effort;
-        let power = power.min(to.norm() / per_power.max(1e-9));
+        let per_power = motion.dash_rate(dir).max(1e-3) * pt.dash_power_rate * me.effort;
+        let power = power.min(push.norm() / per_power.max(1e-9));
         let step = sp.dash_angle_step.max(1e-3);
         (power > 1.0).then_some(BodyCommand::Dash { power, dir: (dir.to_degrees() / step).round() * step })
     }
