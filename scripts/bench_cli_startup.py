@@ -1,11 +1,13 @@
 """Times whole `goalmine` processes (start-up included) next to the floors they cannot go below.
 
-    python scripts/bench_cli_startup.py [--runs 20] [--log 25MB.rcg] [--json]
+    python scripts/bench_cli_startup.py [--runs 20] [--log 25MB.rcg [--reference PROGRAM]] [--json]
 
 Each case is run ``--runs`` times after two warm-up runs; the table gives the fastest wall time
 (the best estimate of an idle machine's figure: load only ever adds), the median wall time and the
 median CPU time (user + system) of the child. The floors are the interpreter alone, the imports
 typer needs to print rich help, the imports it needs to run a command, and `_core.log_info` itself.
+``--reference "COMMAND"`` also times ``COMMAND LOG`` (e.g. librcsc's ``rcgresultprinter``, which
+reads the whole log to print its result; ``env LD_LIBRARY_PATH=... rcgresultprinter``).
 
 Run it with compiled bytecode, as an installed wheel has (`python -m compileall -q python/goalmine`
 after any edit when PYTHONDONTWRITEBYTECODE is set), and refuse a debug build of the extension.
@@ -16,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -44,6 +47,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=20)
     parser.add_argument("--log", type=Path, help="A game log for `goalmine log info` (e.g. a 25 MB ULG6 .rcg).")
+    parser.add_argument("--reference", help="A program to time on --log beside `goalmine log info` (rcgresultprinter).")
     parser.add_argument("--json", action="store_true", help="One JSON line per case instead of a table.")
     args = parser.parse_args()
     if goalmine.build_profile() != "release":
@@ -69,8 +73,15 @@ def main() -> None:
             ("floor: _core.log_info alone (+ interpreter)",
              [py, "-c", f"import goalmine._core as c; c.log_info({log!r}, False)"]),
             ("goalmine log info LOG", [script, "log", "info", log]),
+            # the same command run by the typer app, without main()'s fast path for its plain form
+            ("goalmine log info LOG, through typer",
+             [py, "-c", "import sys; sys.argv = ['goalmine', 'log', 'info', sys.argv[1]]; import goalmine.cli.data; "
+                        "from goalmine.cli.app import main; main()", log]),
             ("goalmine log info --json LOG", [script, "log", "info", "--json", log]),
         ]
+        if args.reference is not None:
+            reference = shlex.split(args.reference)
+            cases.append((f"reference: {Path(reference[-1]).name} LOG", [*reference, log]))
     load = os.getloadavg()[0]
     if not args.json:
         print(f"{args.runs} runs each, load average {load:.1f} on {os.cpu_count()} cores\n")

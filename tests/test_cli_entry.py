@@ -100,5 +100,48 @@ def test_a_command_runs_with_only_its_module_loaded(tmp_path: Path) -> None:
     run = subprocess.run([sys.executable, "-m", "goalmine.cli", "log", "info", "--json", str(match.rcg)],
                          capture_output=True, text=True, check=True)
     assert '"frames"' in run.stdout
-    loaded = _modules_loaded_by(["log", "info", str(match.rcg)], ("goalmine.cli.data", "goalmine.cli.play"))
+    # `log info FILES` itself is answered without typer (below); its --help goes through typer
+    loaded = _modules_loaded_by(["log", "info", "--help"], ("goalmine.cli.data", "goalmine.cli.play"))
     assert loaded == ["goalmine.cli.data"]
+
+
+def _through_typer(args: list[str]) -> subprocess.CompletedProcess[str]:
+    """``goalmine ARGS`` run by the typer app, bypassing :func:`goalmine.cli.main`'s fast paths."""
+    probe = (f"import sys\nsys.argv = ['goalmine', *{args!r}]\nimport goalmine.cli.data\n"
+             "from goalmine.cli.app import main\nmain()")
+    return subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+
+
+def test_log_info_is_answered_without_typer_and_prints_what_the_typer_command_prints(tmp_path: Path) -> None:
+    from goalmine import play
+
+    match = play.play_match("weak", "weak", 1, "v19", tmp_path, False, 40)
+    assert match.rcg is not None
+    malformed = tmp_path / "malformed.rcg"
+    malformed.write_bytes(open(match.rcg, "rb").read()[:2000] + b"\n(show 12 ((b) nonsense\n(playmode 13 play_on)\n")
+    missing = tmp_path / "missing.rcg"
+    assert _modules_loaded_by(["log", "info", str(match.rcg)], ("typer", "rich", "goalmine.cli.data")) == []
+    cases = [[str(match.rcg)], ["--json", str(match.rcg)], [str(match.rcg), str(missing), "--json"],
+             [str(malformed), str(match.rcg)], ["--lenient", str(malformed)], [str(malformed), "--lenient", "--json"]]
+    for args in cases:
+        fast = subprocess.run([sys.executable, "-m", "goalmine.cli", "log", "info", *args], capture_output=True,
+                              text=True)
+        slow = _through_typer(["log", "info", *args])
+        assert (fast.returncode, fast.stdout, fast.stderr) == (slow.returncode, slow.stdout, slow.stderr), args
+    failed = subprocess.run([sys.executable, "-m", "goalmine.cli", "log", "info", str(missing)], capture_output=True,
+                            text=True)
+    assert failed.returncode == 2 and failed.stdout == "" and failed.stderr.startswith("error (")
+    warned = subprocess.run([sys.executable, "-m", "goalmine.cli", "log", "info", "--lenient", str(malformed)],
+                            capture_output=True, text=True, check=True)
+    assert "  warning: " in warned.stdout and "\x1b[" not in warned.stdout
+
+
+def test_only_the_plain_form_of_log_info_takes_the_fast_path() -> None:
+    from goalmine.cli.log_info import fast_argv
+
+    assert fast_argv(["log", "info", "a.rcg", "--json", "b.rcg"]) == ([Path("a.rcg"), Path("b.rcg")], True, False)
+    assert fast_argv(["log", "info", "--lenient", "a.rcg"]) == ([Path("a.rcg")], False, True)
+    for args in (["log", "info"], ["log", "info", "--json"], ["log", "info", "a.rcg", "--help"],
+                 ["log", "info", "--no-lenient", "a.rcg"], ["log", "info", "--", "a.rcg"], ["log", "--help"],
+                 ["extract", "a.rcg"]):
+        assert fast_argv(args) is None, args

@@ -7,8 +7,9 @@
 (physics kick-noise and replay, bench goalie), ``serve`` (the engine as an rcssserver).
 
 Start-up time is part of the interface (BENCHMARKS.md, "Command-line start-up"): this package
-imports nothing until :func:`main` knows what was asked. ``goalmine version`` is answered without
-typer or rich (the same line the typer command prints); any other command loads the typer app with
+imports nothing until :func:`main` knows what was asked. ``goalmine version`` and the plain form of
+``goalmine log info`` (:mod:`~goalmine.cli.log_info`) are answered without typer or rich (what the
+typer commands print, by the same code); any other command loads the typer app with
 the one module that registers it (:data:`COMMAND_MODULES`), and each command imports the modules it
 needs (numpy, pandas, pyarrow, matplotlib behind them) only when it runs.
 """
@@ -58,6 +59,14 @@ def main() -> None:
     if sys.argv[1:] == ["version"]:
         print(version_line())
         return
+    from goalmine.cli.log_info import fast_argv
+
+    plain_log_info = fast_argv(sys.argv[1:])
+    if plain_log_info is not None:
+        from goalmine.cli.log_info import print_log_info
+
+        files, as_json, lenient = plain_log_info
+        raise SystemExit(print_log_info(files, as_json=as_json, lenient=lenient))
     from goalmine.cli.app import main as run_app
 
     module = COMMAND_MODULES.get(sys.argv[1]) if len(sys.argv) > 1 else None

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
@@ -12,7 +11,6 @@ from rich.table import Table
 from goalmine import _core
 from goalmine.cli.app import app, err, log_app, out, run
 from goalmine.cli.progress import bars, step
-from goalmine.errors import GoalmineError
 from goalmine.selection import MAX_MISSING, MIN_AUC_DISTANCE, MIN_CLASS_ROWS
 
 
@@ -129,30 +127,8 @@ def log_info_cmd(
     lenient: Annotated[bool, typer.Option(help="Skip malformed records with a warning instead of failing.")] = False,
 ) -> None:
     """Version, teams, score, frames, cycles, goals, kicks, catches, tackles and warnings of each log."""
-    from goalmine import logs
+    from goalmine.cli.log_info import print_log_info
 
-    failed = False
-    for path in files:
-        try:
-            summary = logs.info(path, lenient=lenient)
-        except GoalmineError as e:
-            err.print(f"[bold red]error[/] ({e.kind}) {path}: {e}", highlight=False)
-            failed = True
-            continue
-        if as_json:
-            typer.echo(json.dumps(summary))
-            continue
-        goals = ", ".join(f"{g['cycle']}{g['side']}{' (own goal)' if g['own_goal'] else ''}" for g in summary["goals"])
-        teams = summary["teams"]
-        score = summary["score"]
-        out.print(f"[bold]{summary['file']}[/]", highlight=False)
-        out.print(f"  format {summary['version']} ({summary['server_hint']}), {teams[0]} {score[0]}-{score[1]} {teams[1]}",
-                  highlight=False)
-        out.print(f"  {summary['frames']} frames, cycles {summary['first_cycle']}..{summary['last_cycle']}; "
-                  f"kicks {summary['kicks']}, catches {summary['catches']}, tackles {summary['tackles']}", highlight=False)
-        out.print(f"  goals: {goals or 'none'}", highlight=False)
-        for w in summary["warnings"]:
-            out.print(f"  [yellow]warning[/]: {w}", highlight=False)
-    if failed:
-        raise typer.Exit(code=2)
-
+    code = print_log_info(files, as_json=as_json, lenient=lenient)
+    if code:
+        raise typer.Exit(code=code)
