@@ -184,6 +184,17 @@ def test_cli_extract_and_analyze(tmp_path: Path) -> None:
     assert r.exit_code == 2
 
 
+def test_the_margin_default_and_kok_constants_are_the_rust_ones() -> None:
+    import inspect
+
+    from goalmine import _core, physics
+
+    assert f"margin={_core.DEFAULT_MARGIN}" in (_core.extract_files.__text_signature__ or "")
+    assert inspect.signature(data.extract).parameters["margin"].default == _core.DEFAULT_MARGIN == 2.0
+    # the paper's eq. 6: sigma(d) = -1.88 ln(1 - d / 45)
+    assert (physics.KOK_A, physics.KOK_D_MAX) == (_core.KOK_SIGMA_A, _core.KOK_SIGMA_D_MAX) == (1.88, 45.0)
+
+
 def test_min_goal_line_speed_default_is_the_rust_one() -> None:
     from goalmine import _core
 

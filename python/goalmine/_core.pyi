@@ -3,13 +3,16 @@
 from collections.abc import Callable
 from typing import Any, Literal, TypedDict
 
-__all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
+__all__ = ["__version__", "DEFAULT_MIN_GOAL_LINE_SPEED", "DEFAULT_MARGIN", "KOK_SIGMA_A", "KOK_SIGMA_D_MAX", "build_profile", "profile_names", "server_params", "pitch_geometry", "player_state_bits", "kick_noise", "replay_logs", "read_rcg", "read_rcl", "log_info",
            "presets", "play_match", "play_tournament", "play_tournament_shots", "bench_goalie",
            "extract_files", "feature_names", "paper_feature_names", "feature_table",
            "play_experiment", "paired_schedule", "kok_variables", "shot_views", "score_features", "serve"]
 
 __version__: str
 DEFAULT_MIN_GOAL_LINE_SPEED: float
+DEFAULT_MARGIN: float
+KOK_SIGMA_A: float
+KOK_SIGMA_D_MAX: float
 
 class _KickNoiseDict(TypedDict):
     profile: str

@@ -277,7 +277,7 @@ class Extraction:
         return [f for f in self.files if f["error"]]
 
 
-def extract(paths: Iterable[str | PathLike[str]], *, margin: float = 2.0, workers: int = 0,
+def extract(paths: Iterable[str | PathLike[str]], *, margin: float = _core.DEFAULT_MARGIN, workers: int = 0,
             progress: Callable[[int, int, str], None] | None = None, lenient: bool = False,
             sigma: str = "kok", min_kick_speed: float = 0.0,
             min_goal_line_speed: float = DEFAULT_MIN_GOAL_LINE_SPEED) -> Extraction:

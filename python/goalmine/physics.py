@@ -31,10 +31,10 @@ __all__ = [
     "plot_kick_noise",
 ]
 
-KOK_A = 1.88
-"""Kok et al.'s noise factor A (m)."""
-KOK_D_MAX = 45.0
-"""Kok et al.'s maximum kick travel D_max (m)."""
+KOK_A: float = _core.KOK_SIGMA_A
+"""Kok et al.'s noise factor A (m), 1.88: goalmine-core's ``kinematics::KOK_A``."""
+KOK_D_MAX: float = _core.KOK_SIGMA_D_MAX
+"""Kok et al.'s maximum kick travel D_max (m), 45: goalmine-core's ``kinematics::KOK_D_MAX``."""
 DEFAULT_DISTANCES: tuple[float, ...] = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0)
 """Distances (m) at which the report measures the spread by default."""
 
@@ -138,7 +138,7 @@ def plot_kick_noise(reports: Sequence[KickNoiseReport], path: str | Path) -> Pat
     path = Path(path)
     fig, ax = plt.subplots(figsize=(7.0, 4.5), dpi=120)
     grid = np.linspace(0.0, 0.97 * KOK_D_MAX, 200)
-    ax.plot(grid, kok_sigma(grid), "k--", label="Kok: -1.88 ln(1 - d/45)")
+    ax.plot(grid, kok_sigma(grid), "k--", label=f"Kok: -{KOK_A:g} ln(1 - d/{KOK_D_MAX:g})")
     for r in reports:
         (line,) = ax.plot(r.distances, r.std, "o-", label=f"engine std ({r.profile}, {r.source}, n={r.trials})")
         fine = np.linspace(0.0, 0.97 * r.d_max, 200)

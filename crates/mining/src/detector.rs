@@ -39,6 +39,9 @@ use judge::{
 /// The default of [`DetectorOptions::min_goal_line_speed`] (m/cycle).
 pub const DEFAULT_MIN_GOAL_LINE_SPEED: f64 = 0.5;
 
+/// The default of [`DetectorOptions::margin`] (m beyond each post).
+pub const DEFAULT_MARGIN: f64 = 2.0;
+
 /// Options of the detector.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DetectorOptions {
@@ -72,7 +75,7 @@ pub struct DetectorOptions {
 impl Default for DetectorOptions {
     fn default() -> Self {
         DetectorOptions {
-            margin: 2.0,
+            margin: DEFAULT_MARGIN,
             min_kick_speed: 0.0,
             min_goal_line_speed: DEFAULT_MIN_GOAL_LINE_SPEED,
             stop_speed: 0.05,

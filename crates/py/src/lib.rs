@@ -123,6 +123,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The shot detector's default, so that Python (and the command line's help) never retypes it.
     m.add("DEFAULT_MIN_GOAL_LINE_SPEED", goalmine_mining::DEFAULT_MIN_GOAL_LINE_SPEED)?;
+    m.add("DEFAULT_MARGIN", goalmine_mining::DEFAULT_MARGIN)?;
+    // Kok et al.'s sigma(d) = -a ln(1 - d / d_max), the constants of `kinematics::kok_sigma`.
+    m.add("KOK_SIGMA_A", goalmine_core::kinematics::KOK_A)?;
+    m.add("KOK_SIGMA_D_MAX", goalmine_core::kinematics::KOK_D_MAX)?;
     m.add_function(wrap_pyfunction!(build_profile, m)?)?;
     m.add_function(wrap_pyfunction!(profile_names, m)?)?;
     m.add_function(wrap_pyfunction!(server_params, m)?)?;

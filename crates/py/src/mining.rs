@@ -67,8 +67,9 @@ pub fn shot_table_dict<'py>(py: Python<'py>, t: &ShotTable) -> PyResult<Bound<'p
 /// `files[i]["error"]` and does not stop the others.
 ///
 /// Returns `{"shots": columns, "blocked": columns, "files": [summary...]}`.
-// The signature's literal must be the detector's default (Python shows it).
+// The signature's literals must be the detector's defaults (Python shows them).
 const _: () = assert!(goalmine_mining::DEFAULT_MIN_GOAL_LINE_SPEED == 0.5);
+const _: () = assert!(goalmine_mining::DEFAULT_MARGIN == 2.0);
 #[pyfunction]
 #[pyo3(signature = (paths, margin = 2.0, workers = 0, progress = None, lenient = false, sigma = "kok", min_kick_speed = 0.0, min_goal_line_speed = 0.5))]
 #[allow(clippy::too_many_arguments)]

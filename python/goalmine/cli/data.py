@@ -21,8 +21,9 @@ def extract_cmd(
                                          "as <stem>-blocked.parquet.")] = Path("shots.parquet"),
     workers: Annotated[int, typer.Option(min=0, help="Rust threads (0: one per core).")] = 0,
     margin: Annotated[float, typer.Option(min=0.0, help="A kick is goal-directed when its straight path crosses "
-                                          "the goal line within the posts plus this margin (m).")] = 2.0,
-    sigma: Annotated[str, typer.Option(help="Kick-noise model of p_inside_posts: kok (A=1.88, D_max=45) or refit "
+                                          "the goal line within the posts plus this margin (m).")] = _core.DEFAULT_MARGIN,
+    sigma: Annotated[str, typer.Option(help="Kick-noise model of p_inside_posts: kok (A="
+                                       f"{_core.KOK_SIGMA_A:g}, D_max={_core.KOK_SIGMA_D_MAX:g}) or refit "
                                        "(to each log's physics in goalmine's engine).")] = "kok",
     lenient: Annotated[bool, typer.Option(help="Skip malformed records with a warning instead of failing.")] = False,
     min_goal_line_speed: Annotated[float, typer.Option(

@@ -9,6 +9,7 @@ from typing import Annotated, Any, cast
 import typer
 from rich.table import Table
 
+from goalmine import _core
 from goalmine._format import fmt
 from goalmine.cli.app import PROFILE_HELP, bench_app, comma_list, err, out, physics_app, run, workers_or_default
 from goalmine.cli.progress import bars, step
@@ -42,7 +43,8 @@ def kick_noise_cmd(
         for d, s, k, f, n in zip(report.distances, report.std, report.kok, report.refit(), report.reached):
             table.add_row(f"{d:g}", f"{s:.3f}", f"{k:.3f}", f"{f:.3f}", str(n))
         out.print(table)
-        out.print(f"refit: sigma(d) = -{report.fit_a:.4f} ln(1 - d/{report.d_max:.2f})   (Kok: A = 1.88, D_max = 45)",
+        out.print(f"refit: sigma(d) = -{report.fit_a:.4f} ln(1 - d/{report.d_max:.2f})   "
+                  f"(Kok: A = {_core.KOK_SIGMA_A:g}, D_max = {_core.KOK_SIGMA_D_MAX:g})",
                   highlight=False)
     if plot is not None:
         err.print(f"wrote {plot}", highlight=False)

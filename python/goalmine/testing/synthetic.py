@@ -68,10 +68,11 @@ def synthetic_shots(n: int = 2000, *, seed: int = 0, n_matches: int = 40, flagge
     opening = angle_between(GOAL_LINE_X - bx, POST_Y - by, GOAL_LINE_X - bx, -POST_Y - by)
     agt = angle_between(gx - bx, gy - by, GOAL_LINE_X - bx, ty - by)
     d_goalie = np.hypot(gx - bx, gy - by)
-    # Kok's lateral noise sigma(d) = -1.88 ln(1 - d/45): probability the ball stays inside the posts
+    # Kok's lateral noise sigma(d) = -A ln(1 - d/D_max): probability the ball stays inside the posts
     from scipy.stats import norm
 
-    sigma = -1.88 * np.log(1.0 - np.minimum(d_target, 44.0) / 45.0)
+    a, d_max = _core.KOK_SIGMA_A, _core.KOK_SIGMA_D_MAX
+    sigma = -a * np.log(1.0 - np.minimum(d_target, d_max - 1.0) / d_max)
     p_inside = norm.cdf((POST_Y - ty) / sigma) - norm.cdf((-POST_Y - ty) / sigma)
     reach = np.where(has_goalie, np.radians(agt) * d_goalie - 1.5 + rng.normal(0, 0.5, n), np.nan)
     n_def = rng.binomial(6, 0.3, n)
