@@ -1,4 +1,6 @@
-//! goalmine serve over loopback UDP, spoken to by small raw clients.
+//! goalmine-net's integration tests, one binary: goalmine serve spoken to by
+//! small raw clients; goalmine's client against a scripted server; the two
+//! together over loopback UDP.
 
 mod bad_input;
 mod coach;
@@ -10,3 +12,7 @@ mod monitor;
 mod harness;
 mod see;
 mod synch;
+mod client_fake_server;
+mod client_fuzz;
+mod loopback;
+mod loopback_match;
