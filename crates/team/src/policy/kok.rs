@@ -16,7 +16,7 @@
 //! is "the ball passed the goalie" (a goal, or a shot wide of the posts), not
 //! "goal", so the product does not count the chance of missing wide twice.
 
-use super::{PolicyError, ShootPolicy, ShotPlan};
+use super::{best_target, PolicyError, ShootPolicy, ShotPlan};
 use super::paper::{check_probability, check_scan_options, check_width, load_bound_model, ShotDecision, SigmaChoice, SigmaResolver, TargetScan};
 use goalmine_mining::SigmaModel;
 use goalmine_core::{PlayerId, Vec2};
@@ -144,17 +144,8 @@ pub fn kok_decision(
     if !scan.scan(obs, shooter, sigma, o.points, o.max_distance) {
         return None;
     }
-    let mut best: Option<(f64, f64, usize)> = None;
-    for i in 0..scan.targets.len() {
-        let p = scan.p_inside(i);
-        if p.is_nan() || p <= 0.0 {
-            continue; // NaN: no shot that way
-        }
-        let score = model.score(&scan.features[i]);
-        let product = p * score;
-        if !product.is_nan() && best.is_none_or(|b| product > b.0) {
-            best = Some((product, score, i));
-        }
-    }
-    best.map(|(product, score, i)| scan.decision(i, score, product, product > o.threshold))
+    let filled: &TargetScan = scan;
+    let (i, product) = best_target(filled, |p| p > 0.0, |i| filled.p_inside(i) * model.score(&filled.features[i]))?;
+    let score = model.score(&filled.features[i]);
+    Some(filled.decision(i, score, product, product > o.threshold))
 }

@@ -71,6 +71,38 @@ fn attacked_goal(shooter: PlayerId) -> Vec2 {
     Vec2::new(shooter.side.sign() * pitch::HALF_LENGTH, 0.0)
 }
 
+/// The centre of the goal `shooter` attacks, the ball and its distance to
+/// that centre; None when the ball is farther than `max_distance` (the range
+/// test of the model-free policies).
+fn goal_in_range(obs: &Observation<'_>, shooter: PlayerId, max_distance: f64) -> Option<(Vec2, Vec2, f64)> {
+    let goal = attacked_goal(shooter);
+    let ball = obs.frame.ball.pos;
+    let distance = ball.dist(goal);
+    if distance > max_distance {
+        return None;
+    }
+    Some((goal, ball, distance))
+}
+
+/// The target of a filled scan with the largest `score(i)` among those whose
+/// P(inside posts) is known (a kick reaches the goal line that way) and passes
+/// `keep`; NaN scores are dropped and the first of equal scores wins. Its
+/// index and score. The paper's policy keeps P >= `p_min`, Kok's P > 0.
+fn best_target(scan: &TargetScan, keep: impl Fn(f64) -> bool, mut score: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
+    let mut best: Option<(usize, f64)> = None;
+    for i in 0..scan.targets.len() {
+        let p = scan.p_inside(i);
+        if p.is_nan() || !keep(p) {
+            continue;
+        }
+        let s = score(i);
+        if !s.is_nan() && best.is_none_or(|b| s > b.1) {
+            best = Some((i, s));
+        }
+    }
+    best
+}
+
 /// Which shoot policy a team uses, with its parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]

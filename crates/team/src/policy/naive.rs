@@ -1,7 +1,7 @@
 //! The policy every team can use without a model or a reach test: shoot on
 //! sight within a distance, at the corner farther from the goalie.
 
-use super::{attacked_goal, post_inset, ShootPolicy, ShotPlan};
+use super::{goal_in_range, post_inset, ShootPolicy, ShotPlan};
 use goalmine_core::{PlayerId, Vec2};
 use goalmine_engine::Observation;
 
@@ -18,14 +18,9 @@ impl ShootPolicy for NaivePolicy {
     }
 
     fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan> {
+        let (goal, ball, distance) = goal_in_range(obs, shooter, self.max_distance)?;
         let frame = obs.frame;
         let sp = &obs.profile.server;
-        let goal = attacked_goal(shooter);
-        let ball = frame.ball.pos;
-        let distance = ball.dist(goal);
-        if distance > self.max_distance {
-            return None;
-        }
         let hw = sp.goal_half_width();
         let y = hw - post_inset(hw, distance);
         let (left, right) = (Vec2::new(goal.x, -y), Vec2::new(goal.x, y));

@@ -10,7 +10,7 @@
 //! fact: the policy does not re-implement eqs. 6-8).
 
 use crate::kick::{self, KickState};
-use super::{PolicyError, ShootPolicy, ShotPlan};
+use super::{best_target, PolicyError, ShootPolicy, ShotPlan};
 use goalmine_core::{pitch, PlayerId, Profile, ServerParams, Vec2};
 use goalmine_engine::Observation;
 use goalmine_mining::{shot_features_for_kicks, Features, ShotContext, SigmaModel, FEATURE_NAMES, N_FEATURES};
@@ -349,22 +349,10 @@ impl ShootPolicy for PaperPolicy {
 }
 
 /// The paper's rule over a filled scan: among the targets whose P(inside posts)
-/// is known (a kick reaches the goal line that way) and at least `p_min`, the
-/// one of best `score` (NaN scores dropped). Its index and score; the caller
-/// compares the score with `score_min`.
-fn best_kept_target(scan: &TargetScan, p_min: f64, mut score: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
-    let mut best: Option<(usize, f64)> = None;
-    for i in 0..scan.targets.len() {
-        let p = scan.p_inside(i);
-        if p.is_nan() || p < p_min {
-            continue;
-        }
-        let s = score(i);
-        if !s.is_nan() && best.is_none_or(|b| s > b.1) {
-            best = Some((i, s));
-        }
-    }
-    best
+/// is at least `p_min`, the one of best `score`. Its index and score; the
+/// caller compares the score with `score_min`.
+fn best_kept_target(scan: &TargetScan, p_min: f64, score: impl FnMut(usize) -> f64) -> Option<(usize, f64)> {
+    best_target(scan, |p| p >= p_min, score)
 }
 
 /// The paper's decision for `shooter`: scan the goal mouth, drop the targets

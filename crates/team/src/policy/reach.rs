@@ -1,7 +1,7 @@
 //! The HELIOS-style reach policy: shoot at the target across the mouth that
 //! neither the goalie nor a defender reaches in time.
 
-use super::{attacked_goal, post_inset, ShootPolicy, ShotPlan};
+use super::{goal_in_range, post_inset, ShootPolicy, ShotPlan};
 use crate::kick::{self, KickState};
 use crate::reach::{Mover, ReachModel, MAX_CYCLES};
 use goalmine_core::{kinematics, pitch, PlayerId, PlayerState, Vec2};
@@ -94,14 +94,9 @@ impl ShootPolicy for ReachPolicy {
     }
 
     fn decide(&mut self, obs: &Observation<'_>, shooter: PlayerId) -> Option<ShotPlan> {
+        let (goal, ball, distance) = goal_in_range(obs, shooter, self.max_distance)?;
         let frame = obs.frame;
         let sp = &obs.profile.server;
-        let goal = attacked_goal(shooter);
-        let ball = frame.ball.pos;
-        let distance = ball.dist(goal);
-        if distance > self.max_distance {
-            return None;
-        }
         if !self.model.as_ref().is_some_and(|m| m.fits(obs.profile, obs.player_types)) {
             self.model = Some(ReachModel::new(obs.profile, obs.player_types));
         }
