@@ -423,7 +423,9 @@ fn lines(out: &mut Vec<u8>, eye: &Eye) {
         let own = if along_x { eye.pos.y } else { eye.pos.x };
         let beyond = (own - at) * (if along_x { normal.y } else { normal.x }) > 0.0;
         let normal = if beyond { normal * -1.0 } else { normal };
-        let a = normalize_angle(eye.head - normal.angle());
+        // The normal's direction minus the head's (rcssserver's sign): a line
+        // on the left of the line of sight has a positive direction.
+        let a = normalize_angle(normal.angle() - eye.head);
         if a.abs() >= PI / 2.0 {
             continue;
         }
@@ -480,6 +482,35 @@ mod tests {
         assert!(text.contains(&format!(" ((p \"B\") {} {dir})", String::from_utf8(expect).unwrap())), "{text}");
         // 2 m behind the cone edge (90 deg off, cone 120): within visible_distance, anonymous.
         assert!(text.contains(" ((P) 2 90)"), "{text}");
+    }
+
+    /// Player states from a real rcssserver 19.0.0 match (the rcg's show T)
+    /// and the line each got in its see at T (helios-base, protocol 18).
+    #[test]
+    fn lines_as_the_real_server_sent_them() {
+        let cases = [
+            // x, y, body, neck (degrees), what the real server sent
+            (-13.8116, 11.3378, 49.941, -90.0, " ((l t) 70.1 40)"),
+            (23.2445, -10.8851, -154.128, -78.0, " ((l b) 56.8 52)"),
+            (-21.9203, 9.9712, 14.165, -27.0, " ((l r) 76.7 -77)"),
+            (21.6277, -4.5078, 177.748, -10.0, " ((l l) 75.9 -78)"),
+        ];
+        for (x, y, body, neck, sent) in cases {
+            let head = f64::to_radians(body + neck);
+            let eye = Eye {
+                pos: Vec2::new(x, y),
+                vel: Vec2::ZERO,
+                head,
+                head_unit: Vec2::polar(1.0, head),
+                cos_outer: 0.0,
+                focus: Vec2::new(x, y),
+                half_cone: PI / 3.0,
+                high: true,
+            };
+            let mut out = Vec::new();
+            lines(&mut out, &eye);
+            assert_eq!(String::from_utf8(out).unwrap(), sent, "at ({x}, {y}) head {}", body + neck);
+        }
     }
 
     #[test]
