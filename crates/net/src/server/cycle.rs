@@ -8,7 +8,7 @@ use super::body;
 use super::stadium::Stadium;
 use super::ServeError;
 use goalmine_core::{Frame, PlayMode};
-use goalmine_engine::{trainer, Event, EventSink, World};
+use goalmine_engine::{trainer, Event, EventSink, RefereeCall, World};
 use std::io::Write;
 use std::time::{Duration, Instant};
 
@@ -208,6 +208,12 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
         return;
     }
     st.flush_rcl();
+    let first_kick_off = st.world.time == 0
+        && st.calls.iter().any(|(_, _, c)| matches!(c, RefereeCall::PlayMode(PlayMode::KickOffL | PlayMode::KickOffR, _)));
+    if first_kick_off {
+        // Announced before the kick-off itself, as rcssserver does.
+        st.assign_first_kick_off_types();
+    }
     let calls = std::mem::take(&mut st.calls);
     for (time, stoppage, call) in &calls {
         let text = call.to_string();

@@ -72,6 +72,11 @@ pub(crate) struct Stadium {
     pub visual_clock: u64,
     /// Auto mode: the step count when the players were in.
     pub all_in_at: Option<u64>,
+    /// Players whose type a coach or the trainer chose (rcssserver's
+    /// "substituted"): the first kick-off's automatic types keep them.
+    pub coach_typed: [bool; 22],
+    /// The first kick-off's automatic player types were given.
+    pub types_assigned: bool,
     /// Auto mode kicks off with fewer than the expected players after this.
     pub connect_deadline: std::time::Instant,
 }
@@ -172,6 +177,8 @@ impl Stadium {
             sensor_rng,
             visual_clock: 0,
             all_in_at: None,
+            coach_typed: [false; 22],
+            types_assigned: false,
             connect_deadline: std::time::Instant::now() + std::time::Duration::from_millis(50) * proto_connect_wait,
         })
     }

@@ -220,10 +220,51 @@ impl Stadium {
         self.msg = reply;
         super::cycle::announce_calls(self);
         if let Some((id, t)) = fx.type_change {
+            self.coach_typed[id.index()] = true;
             self.announce_type_change(id, t);
         }
         if fx.bye {
             *self.coach_slot(who) = None;
+        }
+    }
+
+    /// rcssserver's automatic player types at the first kick-off (unless
+    /// `allow_mult_default_type`): per team, the goalie first, then the
+    /// others by uniform number, each player the coach did not type (or
+    /// whose type is over `pt_max`) gets the lowest type still under
+    /// `pt_max`; each change is announced like a substitution.
+    pub(super) fn assign_first_kick_off_types(&mut self) {
+        if self.types_assigned || self.world.profile.player.allow_mult_default_type {
+            return;
+        }
+        self.types_assigned = true;
+        let pt_max = self.world.profile.player.pt_max.max(0) as usize;
+        let n_types = self.world.player_types.len();
+        for side in [Side::Left, Side::Right] {
+            let team: Vec<usize> = (0..11).map(|k| side.index() * 11 + k).filter(|&i| self.world.players[i].enabled).collect();
+            let mut used = vec![0usize; n_types];
+            for &i in &team {
+                if self.coach_typed[i] {
+                    used[self.world.players[i].player_type] += 1;
+                }
+            }
+            let order = team.iter().filter(|&&i| self.world.players[i].goalie).chain(team.iter().filter(|&&i| !self.world.players[i].goalie));
+            let order: Vec<usize> = order.copied().collect();
+            for i in order {
+                let old = self.coach_typed[i].then_some(self.world.players[i].player_type);
+                if old.is_some_and(|t| used[t] <= pt_max) {
+                    continue;
+                }
+                let Some(t) = (0..n_types).find(|&t| used[t] < pt_max) else { break };
+                used[t] += 1;
+                if let Some(o) = old {
+                    used[o] -= 1;
+                }
+                let id = self.world.players[i].id;
+                if self.world.players[i].player_type != t && self.world.set_player_type(id, t).is_ok() {
+                    self.announce_type_change(id, t);
+                }
+            }
         }
     }
 

@@ -8,5 +8,6 @@ mod fuzz;
 mod handshake;
 mod monitor;
 mod harness;
+mod kick_off;
 mod see;
 mod synch;
