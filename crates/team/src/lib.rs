@@ -30,6 +30,7 @@ mod preset;
 pub mod reach;
 mod setplay;
 mod situation;
+mod tackle;
 mod team;
 
 pub use policy::{

@@ -29,6 +29,15 @@ fn features(f: &Frame, shooter: PlayerId, vel: Vec2, profile: &Profile) -> Featu
 }
 
 #[test]
+fn kok_variables_of_a_3_4_5_triangle() {
+    // Goalie at (3, 4) from the ball, target at (5, 0): 5 m away, at acos(15 / 25) = 53.13 degrees.
+    let (angle, dist) = kok_variables(Vec2::new(10.0, 2.0), Vec2::new(13.0, 6.0), Vec2::new(15.0, 2.0));
+    assert!((dist - 5.0).abs() < 1e-12, "{dist}");
+    assert!((angle - math::acos(0.6).to_degrees()).abs() < 1e-9, "{angle}");
+    assert!(kok_variables(Vec2::new(0.0, 0.0), Vec2::new(f64::NAN, 0.0), Vec2::new(52.5, 0.0)).0.is_nan());
+}
+
+#[test]
 fn names_are_unique_snake_case_and_paper_count_is_24() {
     assert_eq!(FEATURE_NAMES.len(), N_FEATURES);
     assert_eq!(PAPER_FEATURE_NAMES.len(), 24);
@@ -159,6 +168,21 @@ fn dash_cycles_inverts_the_dash_model() {
         assert!((dash_cycles(d, 0.6, 0.4, 1.05) - n as f64).abs() < 0.02, "n={n}");
     }
     assert_eq!(dash_cycles(0.0, 0.6, 0.4, 1.05), 0.0);
+}
+
+#[test]
+fn the_reach_margins_lower_bound_never_exceeds_the_dash_cycles() {
+    // The bound lets the reach margin skip points; one above the value would
+    // skip a point that lowers the minimum.
+    for (accel, decay, v_max) in [(0.6, 0.4, 1.05), (0.6, 0.5, 1.2), (0.45, 0.35, 1.0), (1.0, 0.6, 1.3)] {
+        let m = DashModel::new(accel, decay, v_max);
+        for k in 0..4000 {
+            let dist = 0.001 * f64::from(k) * f64::from(k) / 100.0;
+            let (lo, n) = (m.cycles_lower_bound(dist), m.cycles(dist));
+            assert!(lo <= n, "decay {decay}, dist {dist}: bound {lo} > {n}");
+            assert!(n - lo < m.c + 1e-9, "the bound is within c of the value: {lo} vs {n}");
+        }
+    }
 }
 
 #[test]
