@@ -21,6 +21,9 @@ pub fn step(world: &mut World, commands: &[ClientCommand], sink: &mut impl Event
         PlayMode::BeforeKickOff => {
             freeze_everything(world);
             placement::before_kick_off(world);
+            // The clock stands still; rcssserver counts these steps as
+            // stoppage (its logs stamp them 0,1 0,2 ... and 3000,1 ...).
+            world.stoppage += 1;
             referee::judge_after_move(world, sink);
         }
         PlayMode::TimeOver => {}

@@ -42,3 +42,45 @@ fn first_kick_off_gives_distinct_types_goalie_first_and_announces_them_before_th
     assert_eq!(seen[1], ["(change_player_type 1 1)".to_string(), kick_off.clone()]);
     assert_eq!(seen[2], ["(change_player_type 1)".to_string(), kick_off]);
 }
+
+/// rcssserver's rcl stamps the steps before kick-off as stoppage: the real
+/// match's log has `0,11 Recv HEL_A_1: (turn 0)...`, `0,12 ...`, one a step,
+/// then `0,139 (referee kick_off_l)`; after half time `300,1`, `300,2`, ...
+#[test]
+fn the_rcl_counts_steps_before_kick_off_as_stoppage() {
+    let dir = std::env::temp_dir().join(format!("goalmine-net-bko-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let config = ServeConfig {
+        auto: true,
+        kick_off_wait: Some(4),
+        players_expected: 1,
+        half_time: Some(1),
+        log_dir: Some(dir.clone()),
+        log_start_unix_secs: Some(1_797_190_595),
+        ..synch_config()
+    };
+    let server = Running::start(config);
+    let mut c = Client::new(server.ports.player);
+    assert_eq!(c.init("(init A (version 18))"), "(init l 1 before_kick_off)");
+    'outer: loop {
+        loop {
+            match c.recv_from() {
+                Some((m, _)) if m == "(think)" => break,
+                Some(_) => {}
+                None => break 'outer,
+            }
+        }
+        c.send("(turn 1)(done)");
+    }
+    let report = server.join();
+    let rcl = goalmine_log::read_rcl(report.log.expect("logs").rcl.as_ref().unwrap()).expect("the rcl reads back");
+    let _ = std::fs::remove_dir_all(&dir);
+    let turns: Vec<(u32, Option<u32>)> = rcl.entries.iter().filter(|e| e.body_command().is_some()).map(|e| (e.time, e.stoppage)).collect();
+    let first_half: Vec<u32> = turns.iter().filter(|(t, _)| *t == 0).map(|(_, s)| s.unwrap()).collect();
+    assert!(first_half.len() >= 3 && first_half.windows(2).all(|w| w[1] == w[0] + 1), "{turns:?}");
+    let second: Vec<u32> = turns.iter().filter(|(t, _)| *t == 10).map(|(_, s)| s.unwrap()).collect();
+    assert!(second.len() >= 3 && second.windows(2).all(|w| w[1] == w[0] + 1), "{turns:?}");
+    let kick_offs: Vec<(u32, u32)> =
+        rcl.referee_calls().filter(|(_, _, m)| m.starts_with("kick_off")).map(|(t, s, _)| (t, s.unwrap_or(0))).collect();
+    assert!(kick_offs.len() == 2 && kick_offs.iter().all(|&(_, s)| s >= 4), "{kick_offs:?}");
+}
