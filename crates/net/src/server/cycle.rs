@@ -174,6 +174,9 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
     st.flush_rcl();
     let commands: [goalmine_core::ClientCommand; 22] = std::array::from_fn(|i| st.slots[i].pending);
     let mut sink = CallSink { calls: &mut st.calls };
+    // rcssserver's rcg has no show for the step that ends before_kick_off
+    // (its first show is `(show 1`, after the first kick-off step).
+    let was_before_kick_off = st.world.play_mode == PlayMode::BeforeKickOff;
     goalmine_engine::step(&mut st.world, &commands, &mut sink);
     st.timing.step += start.elapsed();
     st.timing.cycles += 1;
@@ -185,7 +188,9 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
         p.attention = s.attention;
     }
     let f = &*frame;
-    st.log(|r| r.on_frame(f));
+    if !was_before_kick_off {
+        st.log(|r| r.on_frame(f));
+    }
     if !st.monitors.is_empty() {
         let mut msg = std::mem::take(&mut st.msg);
         super::monitor::show(&mut msg, f, &st.world.team_names, None);

@@ -73,7 +73,13 @@ fn the_rcl_counts_steps_before_kick_off_as_stoppage() {
         c.send("(turn 1)(done)");
     }
     let report = server.join();
-    let rcl = goalmine_log::read_rcl(report.log.expect("logs").rcl.as_ref().unwrap()).expect("the rcl reads back");
+    let files = report.log.expect("logs");
+    // As the real rcg: no show for the step that ended before_kick_off; the
+    // first is `(show 1` in kick_off_l (the real match: `(playmode 1 kick_off_l)`).
+    let rcg = goalmine_log::read_rcg(&files.rcg).expect("the rcg reads back");
+    assert_eq!(rcg.frames.first().map(|f| (f.time, f.play_mode)), Some((1, goalmine_core::PlayMode::KickOffL)));
+    assert!(!rcg.frames.iter().any(|f| f.time == 10 && f.stoppage > 0 && f.play_mode == goalmine_core::PlayMode::KickOffR));
+    let rcl = goalmine_log::read_rcl(files.rcl.as_ref().unwrap()).expect("the rcl reads back");
     let _ = std::fs::remove_dir_all(&dir);
     let turns: Vec<(u32, Option<u32>)> = rcl.entries.iter().filter(|e| e.body_command().is_some()).map(|e| (e.time, e.stoppage)).collect();
     let first_half: Vec<u32> = turns.iter().filter(|(t, _)| *t == 0).map(|(_, s)| s.unwrap()).collect();
