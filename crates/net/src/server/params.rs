@@ -249,6 +249,20 @@ fn push_pairs<'a>(out: &mut Vec<u8>, head: &str, pairs: impl Iterator<Item = (&'
 /// monitors also get `coach_msg_file` and `max_monitors`. Built once per
 /// server, so it may allocate.
 pub fn server_param_message(sp: &ServerParams, proto: &ProtocolParams, for_monitor: bool) -> Vec<u8> {
+    server_param_items(sp, proto, for_monitor, |_| true)
+}
+
+/// The four `gaussian_see` noise rates, which rcssserver 19 puts in
+/// `server_param` only for clients of version 19 and above.
+pub const V19_SERVER_PARAMS: [&str; 4] = ["dist_noise_rate", "focus_dist_noise_rate", "land_dist_noise_rate", "land_focus_dist_noise_rate"];
+
+/// `server_param` as a player of version < 19 gets it (helios-base speaks
+/// 18): without [`V19_SERVER_PARAMS`], 196 items (checked on the real server).
+pub fn server_param_message_before_v19(sp: &ServerParams, proto: &ProtocolParams) -> Vec<u8> {
+    server_param_items(sp, proto, false, |name| !V19_SERVER_PARAMS.contains(&name))
+}
+
+fn server_param_items(sp: &ServerParams, proto: &ProtocolParams, for_monitor: bool, keep: impl Fn(&str) -> bool) -> Vec<u8> {
     let text = |v: &ParamValue| {
         let mut b = Vec::new();
         push_value(&mut b, v);
@@ -260,6 +274,7 @@ pub fn server_param_message(sp: &ServerParams, proto: &ProtocolParams, for_monit
     all.extend(inert.map(|(n, v)| (*n, v.to_string())));
     all.sort_by(|a, b| a.0.cmp(b.0));
     all.dedup_by(|a, b| a.0 == b.0);
+    all.retain(|(name, _)| keep(name));
     let mut out = Vec::with_capacity(4200);
     out.extend_from_slice(b"(server_param ");
     for (name, value) in &all {
@@ -355,6 +370,12 @@ mod tests {
         assert!(msg.len() < 8192);
         let mon = items(&server_param_message(&ServerParams::default(), &ProtocolParams::default(), true));
         assert_eq!(mon.len(), 202);
+        // The real rcssserver 19.0.0 sends a version-18 client 196 items: the
+        // same without the four noise rates.
+        let v18 = items(&server_param_message_before_v19(&ServerParams::default(), &ProtocolParams::default()));
+        assert_eq!(v18.len(), 196);
+        assert!(v18.iter().all(|(k, _)| !V19_SERVER_PARAMS.contains(&k.as_str())));
+        assert_eq!(v18, got.into_iter().filter(|(k, _)| !V19_SERVER_PARAMS.contains(&k.as_str())).collect::<Vec<_>>());
     }
 
     #[test]

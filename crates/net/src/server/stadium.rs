@@ -21,6 +21,8 @@ use std::net::SocketAddr;
 /// Messages every client gets at connection, built once.
 pub(crate) struct InitMessages {
     pub server_param: Vec<u8>,
+    /// For players of version < 19 (no noise rates).
+    pub server_param_before_v19: Vec<u8>,
     pub server_param_monitor: Vec<u8>,
     pub player_param: Vec<u8>,
     /// `player_type` lines for v19 (v18 and v14-17 are built on demand).
@@ -121,6 +123,7 @@ impl Stadium {
         player.random_seed = config.seed as i64;
         let init_msgs = InitMessages {
             server_param: params::server_param_message(&world.profile.server, &proto, false),
+            server_param_before_v19: params::server_param_message_before_v19(&world.profile.server, &proto),
             server_param_monitor: params::server_param_message(&world.profile.server, &proto, true),
             player_param: params::player_param_message(&player),
             player_types_v19: world.player_types.iter().map(|t| params::player_type_message(t, 19, &obs, &proto)).collect(),
@@ -480,9 +483,9 @@ impl Stadium {
     /// server_param, player_param, every player_type and the changed types.
     fn send_parameters(&mut self, i: usize) {
         let msgs = std::mem::replace(&mut self.init_msgs, InitMessages::empty());
-        self.send_to_player(i, &msgs.server_param);
-        self.send_to_player(i, &msgs.player_param);
         let version = self.slots[i].version;
+        self.send_to_player(i, if version >= 19 { &msgs.server_param } else { &msgs.server_param_before_v19 });
+        self.send_to_player(i, &msgs.player_param);
         for (k, t) in self.world.player_types.clone().iter().enumerate() {
             if version >= 19 {
                 self.send_to_player(i, &msgs.player_types_v19[k]);
@@ -534,7 +537,7 @@ impl Stadium {
 
 impl InitMessages {
     pub(super) fn empty() -> Self {
-        InitMessages { server_param: Vec::new(), server_param_monitor: Vec::new(), player_param: Vec::new(), player_types_v19: Vec::new() }
+        InitMessages { server_param: Vec::new(), server_param_before_v19: Vec::new(), server_param_monitor: Vec::new(), player_param: Vec::new(), player_types_v19: Vec::new() }
     }
 }
 

@@ -268,8 +268,8 @@ impl Stadium {
         }
     }
 
-    /// A player's new type: its teammates and coach learn the type, the
-    /// opponents only that it changed.
+    /// A player's new type: its teammates and their coach learn the type,
+    /// the opponents and their coach only that it changed.
     fn announce_type_change(&mut self, id: PlayerId, t: usize) {
         let own = format!("(change_player_type {} {t})", id.unum);
         let other = format!("(change_player_type {})", id.unum);
@@ -279,6 +279,7 @@ impl Stadium {
                 self.send_to_player(i, m.as_bytes());
             }
         }
+        self.send_to_coach(Some(id.side), own.as_bytes());
         self.send_to_coach(Some(id.side.opponent()), other.as_bytes());
     }
 

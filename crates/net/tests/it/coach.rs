@@ -57,7 +57,11 @@ fn online_coach_substitutes_and_players_hear_each_other() {
     assert_eq!(coach.init("(init A Boss (version 19))"), "(init l ok)");
     coach.drain(Duration::from_millis(100));
     coach.send("(change_player_type 2 5)");
-    assert_eq!(coach.recv_until("(ok", T).unwrap(), "(ok change_player_type 2 5)");
+    // The coach gets the broadcast as well as the ok: librcsc's coach (helios-base)
+    // learns its team's types only from `(change_player_type UNUM TYPE)`.
+    let to_coach = coach.drain(Duration::from_millis(100));
+    assert!(to_coach.iter().any(|m| m == "(ok change_player_type 2 5)"), "{to_coach:?}");
+    assert!(to_coach.iter().any(|m| m == "(change_player_type 2 5)"), "{to_coach:?}");
     assert_eq!(a1.recv_until("(change_player_type", T).unwrap(), "(change_player_type 2 5)");
     assert_eq!(b1.recv_until("(change_player_type", T).unwrap(), "(change_player_type 2)");
     coach.send("(change_player_type 1 5)");
