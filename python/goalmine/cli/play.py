@@ -10,6 +10,8 @@ import typer
 from rich.table import Table
 
 from goalmine.cli.app import PROFILE_HELP, app, comma_list, err, out, run, workers_or_default
+from goalmine.cli.net import (ServerCmdOpt, ServerOpt, TeamCmdOpt, TimeoutOpt, server_match, server_tournament,
+                              standings_table, through_server)
 from goalmine.cli.progress import bars, step
 
 if TYPE_CHECKING:
@@ -71,10 +73,18 @@ def match_cmd(
     gzip: Annotated[bool, typer.Option(help="gzip the logs.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON: score, shots, catches, cycles, seed and more.")] = False,
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
+    server: ServerOpt = "inproc",
+    server_cmd: ServerCmdOpt = None,
+    left_cmd: TeamCmdOpt = None,
+    right_cmd: TeamCmdOpt = None,
+    timeout: TimeoutOpt = 600.0,
 ) -> None:
     """Play a full match (6000 cycles, two halves) and print the score and team statistics."""
     from goalmine import play
 
+    if through_server(server, server_cmd, left_cmd, right_cmd):
+        server_match(left, right, seed, profile, log, as_json, cycles, server, server_cmd, left_cmd, right_cmd, timeout)
+        return
     with step(f"playing {left} vs {right} (seed {seed})"):
         result = run(lambda: play.play_match(left, right, seed, profile, log, gzip, cycles))
     if as_json:
@@ -102,12 +112,19 @@ def tournament_cmd(
         help="Mine the shots live (no logs needed) and write them here (Parquet, schema 1; blocked kicks "
              "beside it as <stem>-blocked.parquet); prints the detector's precision and recall against the "
              "teams' shot intents.")] = None,
+    server: ServerOpt = "inproc",
+    server_cmd: ServerCmdOpt = None,
+    timeout: TimeoutOpt = 600.0,
 ) -> None:
     """Round robin between presets in parallel: progress, standings, per-match rows to Parquet."""
     from goalmine import data, detection, play
 
     names = comma_list(teams)
     n_workers = workers_or_default(workers)
+    if through_server(server, server_cmd, None, None):
+        server_tournament(names, output, rounds, n_workers, seed, profile, log, as_json, cycles, shots, server,
+                          server_cmd, timeout)
+        return
     total = rounds * len(names) * (len(names) - 1)
     with bars() as display:
         advance = display.add(f"{total} matches on {n_workers} workers", total=total)
@@ -126,13 +143,7 @@ def tournament_cmd(
     if as_json:
         typer.echo(table.to_json(orient="records"))
     else:
-        t = Table(title=f"{len(matches)} matches, {rounds} round(s), base seed {seed}")
-        for col in ("team", "played", "W", "D", "L", "GF", "GA", "GD", "shots", "catches", "points"):
-            t.add_column(col, justify="left" if col == "team" else "right")
-        for row in table.itertuples(index=False):
-            t.add_row(str(row.team), str(row.played), str(row.won), str(row.drawn), str(row.lost), str(row.goals_for),
-                      str(row.goals_against), str(row.goal_diff), str(row.shots), str(row.catches), str(row.points))
-        out.print(t)
+        out.print(standings_table(table, f"{len(matches)} matches, {rounds} round(s), base seed {seed}"))
     err.print(f"wrote {output} ({len(frame)} matches)", highlight=False)
     if shots is not None and live is not None:
         shots_path, blocked_path = data.write_shots(live.shots, shots, live.blocked)
@@ -159,17 +170,22 @@ def experiment_cmd(
     seed: Annotated[int, typer.Option(min=0, help="Base seed of the paired schedule.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print results.json instead of Table 2.")] = False,
     cycles: Annotated[int | None, typer.Option(hidden=True, min=20, help="Normal time in cycles (tests).")] = None,
+    server: ServerOpt = "inproc",
+    server_cmd: ServerCmdOpt = None,
+    timeout: TimeoutOpt = 600.0,
 ) -> None:
     """The paper's experiment: A vs B on paired seeds; Table 2, 95% CIs and tests, per-match rows."""
     from goalmine import experiment
     from goalmine.experiment import policy_label, run_and_write
 
+    through_server(server, server_cmd, None, None)
     n_workers = workers_or_default(workers)
     with bars() as display:
         advance = display.add(f"{policy_label(a)} vs {policy_label(b)}: {matches} matches on {n_workers} workers",
                               total=matches)
         rows, results = run(lambda: run_and_write(a, b, output, team=team, matches=matches, profile=profile,
-                                                  workers=n_workers, seed=seed, progress=advance, cycles=cycles))
+                                                  workers=n_workers, seed=seed, progress=advance, cycles=cycles,
+                                                  server=server, server_cmd=server_cmd, timeout=timeout))
     if as_json:
         typer.echo(json.dumps(results, indent=2, allow_nan=False))
     else:

@@ -9,4 +9,5 @@ mod stats_vs_log;
 mod soccer;
 mod tournament;
 mod experiment;
+mod server_runner;
 mod live;
