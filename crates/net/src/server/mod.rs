@@ -68,6 +68,10 @@ pub struct ServeConfig {
     /// Auto mode kicks off when this many players are in (rcssserver: 22),
     /// or after `connect_wait` cycles of 50 ms with fewer.
     pub players_expected: usize,
+    /// rcssserver's automatic player types at the first kick-off (on, as
+    /// rcssserver; off keeps every type the world and the coaches chose, as
+    /// in-process matches do).
+    pub auto_player_types: bool,
 }
 
 impl Default for ServeConfig {
@@ -88,6 +92,7 @@ impl Default for ServeConfig {
             half_time: None,
             coach_mode: false,
             players_expected: 22,
+            auto_player_types: true,
         }
     }
 }

@@ -234,7 +234,7 @@ impl Stadium {
     /// whose type is over `pt_max`) gets the lowest type still under
     /// `pt_max`; each change is announced like a substitution.
     pub(super) fn assign_first_kick_off_types(&mut self) {
-        if self.types_assigned || self.world.profile.player.allow_mult_default_type {
+        if self.types_assigned || !self.config.auto_player_types || self.world.profile.player.allow_mult_default_type {
             return;
         }
         self.types_assigned = true;

@@ -34,6 +34,8 @@ pub fn udp_match(seed: u64, cycles: u32, log_dir: Option<&Path>) -> UdpMatch {
     serve.seed = seeds.world;
     serve.profile = cfg.profile.clone();
     serve.kick_off_wait = Some(KICK_OFF_DELAY);
+    // The in-process match keeps the world's player types.
+    serve.auto_player_types = false;
     serve.log_dir = log_dir.map(Path::to_path_buf);
     serve.log_start_unix_secs = Some(LOG_START);
     let server = Server::bind(serve).unwrap();

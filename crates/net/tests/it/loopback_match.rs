@@ -64,13 +64,14 @@ fn check_match(seed: u64, cycles: u32) {
     assert_eq!(first_difference(&frames, &frames_again), None, "deterministic over UDP");
     assert_eq!((again.server.score, again.teams[0].intents.len()), (udp.server.score, udp.teams[0].intents.len()));
 
-    // In-process with the same seeds: the game log starts one frame later
-    // (the server also records the kick-off frame and the frames after time
-    // over), and the matches part at the first decision that the fullstate
-    // view changes (see the README).
+    // In-process with the same seeds: both game logs start at show 1, as
+    // rcssserver's (the server also records the frames after time over), and
+    // the matches part at the first decision that the fullstate view changes
+    // (see the README).
     let inproc = in_process(seed, cycles, &dir.join("inproc"));
     let frames_inproc = read_rcg(&inproc.log.as_ref().unwrap().rcg).unwrap().frames;
-    let played = &frames[1..frames_inproc.len() + 1];
+    assert_eq!((frames.first().map(|f| f.time), frames_inproc.first().map(|f| f.time)), (Some(1), Some(1)));
+    let played = &frames[..frames_inproc.len()];
     let same_until = first_difference(played, &frames_inproc).map(|i| frames_inproc[i].time);
     eprintln!(
         "seed {seed}, {cycles} cycles: UDP {:?} shots {:?}; in-process {:?} shots {:?}; game logs equal until cycle {:?}",
