@@ -130,3 +130,20 @@ impl Client {
 pub fn synch_config() -> ServeConfig {
     ServeConfig { synch: true, ..ServeConfig::loopback() }
 }
+
+/// Synch auto mode logging to a fresh temporary directory `goalmine-net-NAME-PID`
+/// (returned, to remove after reading the logs).
+pub fn logged_auto_config(name: &str, players: usize, half_time: i64, kick_off_wait: u32) -> (ServeConfig, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("goalmine-net-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let config = ServeConfig {
+        auto: true,
+        kick_off_wait: Some(kick_off_wait),
+        players_expected: players,
+        half_time: Some(half_time),
+        log_dir: Some(dir.clone()),
+        log_start_unix_secs: Some(1_797_190_595),
+        ..synch_config()
+    };
+    (config, dir)
+}

@@ -1,7 +1,7 @@
 //! The first kick-off as rcssserver 19 plays it (observed with helios-base
 //! on the real server): automatic player types, announced before the call.
 
-use crate::harness::{synch_config, Client, Running};
+use crate::harness::{logged_auto_config, synch_config, Client, Running};
 use goalmine_net::server::ServeConfig;
 
 /// Reads until `(think)`, answers `(done)`; returns what came.
@@ -48,17 +48,7 @@ fn first_kick_off_gives_distinct_types_goalie_first_and_announces_them_before_th
 /// then `0,139 (referee kick_off_l)`; after half time `300,1`, `300,2`, ...
 #[test]
 fn the_rcl_counts_steps_before_kick_off_as_stoppage() {
-    let dir = std::env::temp_dir().join(format!("goalmine-net-bko-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let config = ServeConfig {
-        auto: true,
-        kick_off_wait: Some(4),
-        players_expected: 1,
-        half_time: Some(1),
-        log_dir: Some(dir.clone()),
-        log_start_unix_secs: Some(1_797_190_595),
-        ..synch_config()
-    };
+    let (config, dir) = logged_auto_config("bko", 1, 1, 4);
     let server = Running::start(config);
     let mut c = Client::new(server.ports.player);
     assert_eq!(c.init("(init A (version 18))"), "(init l 1 before_kick_off)");

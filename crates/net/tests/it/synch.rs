@@ -1,6 +1,6 @@
 //! Synch mode: sense_body, (think), (done), the referee's play modes, fullstate.
 
-use crate::harness::{synch_config, Client, Running};
+use crate::harness::{logged_auto_config, synch_config, Client, Running};
 use goalmine_net::server::ServeConfig;
 
 /// One synch cycle of a client: everything up to `(think)`, then the reply and `(done)`.
@@ -45,18 +45,8 @@ fn synch_cycles_kick_off_and_hear_the_referee() {
 
 #[test]
 fn auto_mode_plays_both_halves_writes_the_logs_and_quits() {
-    let dir = std::env::temp_dir().join(format!("goalmine-net-auto-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let config = ServeConfig {
-        auto: true,
-        kick_off_wait: Some(2),
-        players_expected: 2,
-        half_time: Some(2),
-        log_dir: Some(dir.clone()),
-        log_start_unix_secs: Some(1_797_190_595),
-        fullstate: [true, false],
-        ..synch_config()
-    };
+    let (config, dir) = logged_auto_config("auto", 2, 2, 2);
+    let config = ServeConfig { fullstate: [true, false], ..config };
     let server = Running::start(config);
     let mut a = Client::new(server.ports.player);
     let mut b = Client::new(server.ports.player);
