@@ -2,21 +2,8 @@
 //! on the real server): automatic player types, announced before the call.
 
 use crate::harness::{logged_auto_config, synch_config, Client, Running};
+use crate::synch::cycle;
 use goalmine_net::server::ServeConfig;
-
-/// Reads until `(think)`, answers `(done)`; returns what came.
-fn cycle(c: &Client) -> Vec<String> {
-    let mut got = Vec::new();
-    loop {
-        let m = c.recv();
-        if m == "(think)" {
-            break;
-        }
-        got.push(m);
-    }
-    c.send("(done)");
-    got
-}
 
 #[test]
 fn first_kick_off_gives_distinct_types_goalie_first_and_announces_them_before_the_call() {
@@ -31,7 +18,7 @@ fn first_kick_off_gives_distinct_types_goalie_first_and_announces_them_before_th
     let mut seen: [Vec<String>; 3] = Default::default();
     for _ in 0..12 {
         for (k, c) in [&field, &keeper, &opponent].into_iter().enumerate() {
-            seen[k].extend(cycle(c).into_iter().filter(|m| m.starts_with("(change_player_type") || m.starts_with("(hear 0 referee")));
+            seen[k].extend(cycle(c, "").into_iter().filter(|m| m.starts_with("(change_player_type") || m.starts_with("(hear 0 referee")));
         }
     }
     server.stop();

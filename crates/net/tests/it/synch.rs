@@ -4,7 +4,7 @@ use crate::harness::{logged_auto_config, synch_config, Client, Running};
 use goalmine_net::server::ServeConfig;
 
 /// One synch cycle of a client: everything up to `(think)`, then the reply and `(done)`.
-fn cycle(c: &Client, commands: &str) -> Vec<String> {
+pub fn cycle(c: &Client, commands: &str) -> Vec<String> {
     let mut got = Vec::new();
     loop {
         let m = c.recv();
