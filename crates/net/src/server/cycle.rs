@@ -8,7 +8,7 @@ use super::body;
 use super::stadium::Stadium;
 use super::ServeError;
 use goalmine_core::{Frame, PlayMode};
-use goalmine_engine::{trainer, Event, EventSink, World};
+use goalmine_engine::{trainer, Event, EventSink, RefereeCall, World};
 use std::io::Write;
 use std::time::{Duration, Instant};
 
@@ -174,6 +174,9 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
     st.flush_rcl();
     let commands: [goalmine_core::ClientCommand; 22] = std::array::from_fn(|i| st.slots[i].pending);
     let mut sink = CallSink { calls: &mut st.calls };
+    // rcssserver's rcg has no show for the step that ends before_kick_off
+    // (its first show is `(show 1`, after the first kick-off step).
+    let was_before_kick_off = st.world.play_mode == PlayMode::BeforeKickOff;
     goalmine_engine::step(&mut st.world, &commands, &mut sink);
     st.timing.step += start.elapsed();
     st.timing.cycles += 1;
@@ -185,7 +188,9 @@ fn step(st: &mut Stadium, frame: &mut Frame) {
         p.attention = s.attention;
     }
     let f = &*frame;
-    st.log(|r| r.on_frame(f));
+    if !was_before_kick_off {
+        st.log(|r| r.on_frame(f));
+    }
     if !st.monitors.is_empty() {
         let mut msg = std::mem::take(&mut st.msg);
         super::monitor::show(&mut msg, f, &st.world.team_names, None);
@@ -208,6 +213,12 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
         return;
     }
     st.flush_rcl();
+    let first_kick_off = st.world.time == 0
+        && st.calls.iter().any(|(_, _, c)| matches!(c, RefereeCall::PlayMode(PlayMode::KickOffL | PlayMode::KickOffR, _)));
+    if first_kick_off {
+        // Announced before the kick-off itself, as rcssserver does.
+        st.assign_first_kick_off_types();
+    }
     let calls = std::mem::take(&mut st.calls);
     for (time, stoppage, call) in &calls {
         let text = call.to_string();

@@ -10,6 +10,7 @@ mod fuzz;
 mod handshake;
 mod monitor;
 mod harness;
+mod kick_off;
 mod see;
 mod synch;
 mod client_fake_server;
