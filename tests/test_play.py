@@ -89,7 +89,8 @@ def test_tournament_writes_parquet_rows(runner: CliRunner, tmp_path: Path) -> No
                 "catches_r", "possession_l", "passes_l", "passes_r", "cycles"):
         assert col in df.columns, col
     assert df["match"].tolist() == [0, 1, 2, 3]
-    assert (df["cycles"] == 200).all()
+    # rcssserver judges the clock only outside stoppages: a goal in the last cycles ends the match at 201.
+    assert df["cycles"].between(200, 201).all()
     assert df["seed"].nunique() == 4
     # Both sides of each pairing, in schedule order.
     assert df["left"].tolist() == [teams[0], teams[1], teams[0], teams[1]]

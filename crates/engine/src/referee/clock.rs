@@ -83,13 +83,20 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) -> Option<Call> {
     let level = world.score[0] == world.score[1];
     let last_normal = half == normal;
     let last_extra = half == normal + extra;
+    // A half can overrun its end by a cycle (a goal or offside in its last
+    // cycles: the restart's tick leaves the stoppage after this judge ran, and
+    // the judge skips stoppage modes). rcssserver's callHalfTime then sets the
+    // clock back to the half's end, so the next half starts on time; full time
+    // keeps the overrun (the log ends at 6001).
     if half < normal || (half > normal && half < normal + extra) {
         sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::HalfTime));
+        world.time = end;
         world.referee.next_kick_off = Some(kick_off_side(half + 1));
         return Some(Call::at(PlayMode::BeforeKickOff, Vec2::ZERO));
     }
     if last_normal && level && extra > 0 {
         sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::TimeExtended));
+        world.time = end;
         world.referee.next_kick_off = Some(kick_off_side(half + 1));
         return Some(Call::at(PlayMode::BeforeKickOff, Vec2::ZERO));
     }

@@ -251,6 +251,58 @@ fn half_time_full_time_and_the_clock() {
     assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::TimeUp))));
 }
 
+/// A ball rolling into the right goal, so that it crosses the line in the
+/// cycle after the next.
+fn goal_bound(w: &mut World) {
+    trainer::place_ball(w, Vec2::new(50.8, 0.0), Vec2::new(1.5, 0.0));
+}
+
+#[test]
+fn a_goal_in_the_last_cycles_ends_the_match_one_cycle_late_as_in_rcssserver() {
+    // rcssserver's TimeRef skips the stoppage modes and the restart's clock
+    // tick comes after the referees ran: the kick-off cycle is the first one
+    // the clock is judged in again, at 6001.
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::ZERO, Vec2::ZERO);
+    w.profile.server.ball_stuck_area = -1.0;
+    w.referee.half = 2;
+    w.time = 5997;
+    goal_bound(&mut w);
+    let mut rec = Recorder::default();
+    while w.play_mode != PlayMode::TimeOver {
+        step(&mut w, &[ClientCommand::NONE; 22], &mut rec);
+    }
+    let goal = rec.events.iter().find(|(_, _, e)| matches!(e, Event::Goal { .. })).map(|&(t, s, _)| (t, s));
+    assert_eq!(goal, Some((5999, 0)));
+    let time_up = rec.events.iter().find(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::TimeUp)));
+    assert_eq!(time_up.map(|&(t, s, _)| (t, s)), Some((6001, 0)));
+}
+
+#[test]
+fn a_goal_at_the_end_of_the_first_half_does_not_shorten_the_second() {
+    // rcssserver's callHalfTime sets the clock back to half_time * halves.
+    let mut w = ball_only(quiet(Profile::v19()), Vec2::ZERO, Vec2::ZERO);
+    w.profile.server.ball_stuck_area = -1.0;
+    w.referee.half = 1;
+    w.time = 2997;
+    goal_bound(&mut w);
+    let mut rec = Recorder::default();
+    let cmds = [ClientCommand::NONE; 22];
+    while w.play_mode != PlayMode::BeforeKickOff {
+        step(&mut w, &cmds, &mut rec);
+    }
+    let half_time = rec.events.iter().find(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::HalfTime)));
+    assert_eq!(half_time.map(|&(t, _, _)| t), Some(3001), "called in the kick-off cycle after the goal");
+    assert_eq!(w.time, 3000, "and the clock set back to the half's end");
+    trainer::start(&mut w, &mut rec);
+    trainer::change_mode(&mut w, PlayMode::PlayOn, &mut rec);
+    let mut cycles = 0;
+    while w.play_mode != PlayMode::TimeOver {
+        step(&mut w, &cmds, &mut rec);
+        cycles += 1;
+    }
+    assert_eq!((w.time, cycles), (6000, 3000), "a full second half");
+}
+
 #[test]
 fn extra_time_when_level_and_enabled() {
     let mut w = ball_only(quiet(Profile::v19().with_extra_time(2, false)), Vec2::ZERO, Vec2::ZERO);
