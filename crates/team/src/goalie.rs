@@ -10,7 +10,7 @@
 use crate::field::PassRules;
 use crate::reach::{Mover, ReachModel, MAX_CYCLES};
 use crate::team::Team;
-use goalmine_core::{math, normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
+use goalmine_core::{normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
 use goalmine_engine::Observation;
 
 const OWN_GOAL: Vec2 = Vec2::new(-pitch::HALF_LENGTH, 0.0);
@@ -107,16 +107,28 @@ impl Team {
     }
 
     /// The earliest point of the seen ball path inside the penalty area
-    /// that the goalie has within `radius` in time.
+    /// that the goalie has within `radius` in time (turns and angled dashes
+    /// counted as the reach bound counts them).
     /// Against a shot it prefers the first point it reaches with a cycle to
-    /// spare (the model is exact only for a perfect run), if there is one.
-    fn goalie_meeting_point(&self, k: usize, radius: f64, shot: bool) -> Option<Vec2> {
+    /// spare (the model is exact only for a perfect run), if there is one,
+    /// and keeps the point it chose while the new path still passes it in
+    /// time: a run re-planned every cycle turns after every small shift.
+    fn goalie_meeting_point(&mut self, k: usize, radius: f64, shot: bool) -> Option<Vec2> {
         let model = self.model.as_ref()?;
         let m = self.sit.pl[k].mover();
         let from = model.inertia_point(&m);
         let path = &self.sit.path[..self.sit.path_len];
+        let cycle = self.mem.cycle;
+        if let Some((kept, at)) = self.mem.goalie_target.filter(|_| shot) {
+            let held = cycle <= at + 1
+                && path.iter().enumerate().skip(1).take(MAX_CYCLES).any(|(t, &b)| b.dist(kept) <= radius * 0.5 && model.can_reach_omni(&m, from, kept, radius * 0.5, t));
+            if held {
+                self.mem.goalie_target = Some((kept, cycle));
+                return Some(kept);
+            }
+        }
         // Against a shot: of the points it reaches in time, one with cycles
-        // to spare (up to two) first, then one straight ahead (no turn),
+        // to spare (up to two) first, then one it runs at without a turn,
         // then the nearest (step into the path and wait rather than chase
         // ever earlier points out of the goal).
         let mut best: Option<(i32, f64, Vec2)> = None;
@@ -125,62 +137,61 @@ impl Team {
             if !pitch::in_penalty_area(b, -1.0, -0.5) {
                 continue;
             }
-            if !model.can_reach(&m, from, b, radius, t) {
-                continue;
-            }
+            let Some(plan) = model.plan_run(&m, from, b, radius).filter(|p| p.cycles as usize <= t) else { continue };
             if !shot {
+                self.mem.goalie_target = None;
                 return Some(b);
             }
-            let to = b - (me.pos + me.vel);
-            let straight = to.norm() <= radius || normalize_angle(to.angle() - me.body).abs() <= math::asin((radius * 0.8 / to.norm()).min(1.0));
-            let spare = (1..=2).take_while(|&s| t > s && model.can_reach(&m, from, b, radius, t - s)).count() as i32;
-            let score = 2 * spare + straight as i32;
+            let spare = (t - plan.cycles as usize).min(2) as i32;
+            let score = 2 * spare + (plan.turns == 0) as i32;
             let dist = me.pos.dist(b);
             if best.is_none_or(|(s, d, _)| score > s || (score == s && dist < d)) {
                 best = Some((score, dist, b));
             }
         }
         if let Some((_, _, b)) = best {
+            self.mem.goalie_target = Some((b, cycle));
             return Some(b);
         }
+        self.mem.goalie_target = None;
         // Not in time anywhere: throw itself at the point where the ball crosses the line.
         path.iter().copied().find(|b| b.x < -pitch::HALF_LENGTH + 1.0)
     }
 
-    /// One step of a run to have `point` within `radius`: dash if the body
-    /// already points so that a straight run passes within the radius (no
-    /// turn wasted), a back dash for a point close behind, else turn.
-    /// None when the point is within half the radius already. (Oblique
-    /// dashes measured worse: the body ends up turned away from the ball,
-    /// outside the catch angles.)
+    /// One step of a run to have `point` within `radius`, as the reach
+    /// model's fastest plan runs it: a dash at the point's angle (v19's
+    /// angled dash, the body kept where it is) when no turn pays, else a
+    /// turn towards it. None when the point is within half the radius
+    /// already, or a dash would carry it past a point it has in reach.
     fn goalie_run(&self, obs: &Observation<'_>, k: usize, point: Vec2, power: f64, radius: f64) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
+        let model = self.model.as_ref()?;
+        let m = me.mover();
         let to = point - (me.pos + me.vel);
         let dist = to.norm();
         if dist <= radius * 0.5 {
             return None;
         }
-        let diff = normalize_angle(to.angle() - me.body);
-        // As tolerant as the reach model (it never demands better than ~12 deg).
-        let allowed = math::asin((radius * 0.8 / dist).min(1.0)).max(0.21);
-        if diff.abs() <= allowed {
-            // Not past the point: a dash that would carry it farther from
-            // the point than drifting overshoots; stop there instead.
+        let plan = model.plan_run(&m, model.inertia_point(&m), point, radius * 0.5)?;
+        if plan.turns > 0 {
             let pt = self.ptype(obs, k);
-            let sp = &obs.profile.server;
-            let accel = (power * pt.dash_power_rate * me.effort).min(sp.player_accel_max);
-            let dashed = me.pos + me.vel + Vec2::polar(accel, me.body);
-            if dashed.dist(point) >= dist && dist <= radius {
-                return None;
-            }
-            return Some(BodyCommand::Dash { power, dir: 0.0 });
+            let diff = normalize_angle(to.angle() - me.body);
+            let moment = (diff.to_degrees() * (1.0 + pt.inertia_moment * me.vel.norm())).clamp(-180.0, 180.0);
+            return Some(BodyCommand::Turn { moment });
         }
-        if std::f64::consts::PI - diff.abs() <= allowed && dist < 3.0 {
-            // v13+ dashes backwards by direction, the old server by negative power.
-            let back = if obs.profile.rules.dash_with_direction { BodyCommand::Dash { power, dir: 180.0 } } else { BodyCommand::Dash { power: -power, dir: 0.0 } };
-            return Some(back);
+        // The dash straight at the point (the plan's direction allows for
+        // the radius; a run this short aims at the point itself).
+        let dir = if obs.profile.rules.dash_with_direction { normalize_angle(to.angle() - me.body) } else { 0.0 };
+        let pt = self.ptype(obs, k);
+        let sp = &obs.profile.server;
+        let rate = model.motion(me.player_type).dash_rate(dir).max(1e-3);
+        let accel = (power * rate * pt.dash_power_rate * me.effort).min(sp.player_accel_max);
+        let dashed = me.pos + me.vel + Vec2::polar(accel, me.body + dir);
+        if dashed.dist(point) >= dist && dist <= radius {
+            return None;
         }
-        Some(BodyCommand::Turn { moment: diff.to_degrees() })
+        let step = sp.dash_angle_step.max(1e-3);
+        Some(BodyCommand::Dash { power, dir: (dir.to_degrees() / step).round() * step })
     }
 
     /// Whether the seen ball is on its way into our goal.
@@ -202,8 +213,8 @@ impl Team {
     }
 
     /// To the guard point for the ball (where the ball will be when someone
-    /// reaches it, if nobody has it), then wait there facing along the goal
-    /// mouth, ready to dash to either post.
+    /// reaches it, if nobody has it), then wait there facing the ball,
+    /// ready to dash at an angle to either post.
     pub(crate) fn goalie_position(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
         let path = &self.sit.path[..self.sit.path_len];
@@ -226,10 +237,34 @@ impl Team {
         let urgent = far > 3.0 || base.dist(OWN_GOAL) < 25.0;
         let power = self.dash_power(obs, k, if far > 2.0 { 100.0 } else { 60.0 }, urgent);
         if far > tolerance {
-            return self.go_to(obs, k, target, power, tolerance);
+            return self.guard_step(obs, k, target, power, tolerance);
         }
         let diff = normalize_angle(guard.body - me.body).to_degrees();
-        (diff.abs() > 15.0).then_some(BodyCommand::Turn { moment: diff })
+        (diff.abs() > 10.0).then_some(BodyCommand::Turn { moment: diff })
+    }
+
+    /// One step to the guard point: a short way with an angled dash, the
+    /// body kept as it is (the next shot then needs no turn) and the push
+    /// cut so as to come to rest there; far, or facing away from the ball,
+    /// turn and run.
+    fn guard_step(&self, obs: &Observation<'_>, k: usize, target: Vec2, power: f64, tolerance: f64) -> Option<BodyCommand> {
+        let me = self.sit.pl[k];
+        let to = target - (me.pos + me.vel);
+        let facing = normalize_angle((self.sit.seen_ball - me.pos).angle() - me.body).abs() < 0.6;
+        if !obs.profile.rules.dash_with_direction || to.norm() > 5.0 || !facing {
+            return self.go_to(obs, k, target, power, tolerance);
+        }
+        let motion = self.model.as_ref()?.motion(me.player_type);
+        // Far from it, the push that lands there next cycle (the quickest);
+        // on the last half metre the push whose drift ends there.
+        let push = if to.norm() > 0.5 { to } else { (target - me.pos) * (1.0 - motion.decay) - me.vel };
+        let dir = normalize_angle(push.angle() - me.body);
+        let pt = self.ptype(obs, k);
+        let sp = &obs.profile.server;
+        let per_power = motion.dash_rate(dir).max(1e-3) * pt.dash_power_rate * me.effort;
+        let power = power.min(push.norm() / per_power.max(1e-9));
+        let step = sp.dash_angle_step.max(1e-3);
+        (power > 1.0).then_some(BodyCommand::Dash { power, dir: (dir.to_degrees() / step).round() * step })
     }
 
     /// A shot it may not catch, or an attacker on top of it: away from the
@@ -334,7 +369,7 @@ fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64) -> i32 
         if b.x <= -pitch::HALF_LENGTH {
             break;
         }
-        let c = model.cycles_to(m, b, reach) as i32;
+        let c = model.cycles_to_omni(m, b, reach) as i32;
         best = best.max(t as i32 - 1 - c);
         if best >= GUARD_SLACK_CAP {
             break;
@@ -347,7 +382,7 @@ fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64) -> i32 
 /// uncovered against a full-power shot: over depths and lateral places,
 /// the one whose worst target (the posts, the centre, between) has the
 /// most slack, capped, then nearest the preferred place. The goalie waits
-/// facing along the goal mouth (no turn before a dash to one post).
+/// facing the ball (angled dashes to either post, no turn).
 fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, skill: f64) -> Guard {
     let hw = sp.goal_half_width();
     let reach = model.motion(me.player_type).catch_reach * (0.75 + 0.25 * skill.clamp(0.0, 1.0));
@@ -360,12 +395,9 @@ fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, sk
         let y = base.y + (ball.y - base.y) * (x - base.x) / (ball.x - base.x);
         Some(Vec2::new(x, y.clamp(-hw + 0.3, hw - 0.3)))
     };
-    let waiting_body = |p: Vec2| -> f64 {
-        let d = (ball - p).angle();
-        // Face the far side's post: the longer run.
-        let toward_negative_y = if ball.y.abs() > 0.5 { ball.y > 0.0 } else { p.y > 0.0 };
-        normalize_angle(if toward_negative_y { d - std::f64::consts::FRAC_PI_2 } else { d + std::f64::consts::FRAC_PI_2 })
-    };
+    // Facing the ball: a shot to either side then needs no turn (v19 dashes
+    // sideways and backwards), and the catch angles cover the ball.
+    let waiting_body = |p: Vec2| -> f64 { (ball - p).angle() };
     if ball.dist(OWN_GOAL) > GUARD_RANGE || ball.x <= -pitch::HALF_LENGTH + 1.3 {
         let point = at(2.0, PREFERRED_BACK).unwrap_or(Vec2::new(-pitch::HALF_LENGTH + 0.8, ball.y.clamp(-hw + 0.5, hw - 0.5)));
         return Guard { ball, point, body: waiting_body(point), slack: GUARD_SLACK_CAP };
@@ -416,13 +448,19 @@ fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, sk
     for depth in GUARD_DEPTHS {
         consider(depth, best_back, &mut best);
     }
-    // The waiting body: along the mouth either way, or facing the ball.
+    // The waiting body: facing the ball, or side-on along the mouth
+    // either way (then a forward and a back dash cover the posts); the
+    // ball-facing stance on a tie.
     if let Some((_, g)) = best.as_mut() {
         let d = (ball - g.point).angle();
-        let options = [g.body, normalize_angle(g.body + std::f64::consts::PI), d];
-        let scored = options.map(|b| (value(&slacks(&mover(g.point, b))), b));
-        if let Some(&(_, b)) = scored.iter().max_by(|x, y| x.0.total_cmp(&y.0)) {
-            g.body = b;
+        let half = std::f64::consts::FRAC_PI_2;
+        let mut top = f64::MIN;
+        for b in [d, normalize_angle(d - half), normalize_angle(d + half)] {
+            let v = value(&slacks(&mover(g.point, b)));
+            if v > top + 1e-9 {
+                top = v;
+                g.body = b;
+            }
         }
     }
     best.map_or_else(

@@ -15,6 +15,8 @@ use std::f64::consts::PI;
 
 /// Longest horizon of the tables and ball paths (cycles).
 pub const MAX_CYCLES: usize = 60;
+/// Most turns a run plan considers before its dashes.
+const MAX_TURNS: usize = 4;
 
 /// How one player type moves.
 #[derive(Debug, Clone)]
@@ -31,6 +33,12 @@ pub struct TypeMotion {
     pub catch_max_length: f64,
     /// `dash_table[n]`: distance of `n` consecutive full dashes from rest at effort_max (m).
     pub dash_table: [f64; MAX_CYCLES + 1],
+    /// The same without the speed cap: linear in the dash's effectiveness,
+    /// so `rate * free_dash_table[n]` is what `n` dashes at a side angle cover.
+    pub free_dash_table: [f64; MAX_CYCLES + 1],
+    /// The omni-directional dash (v13+): `(side_dash_rate, back_dash_rate, dash_angle_step in rad)`;
+    /// None on a server that dashes along the body only.
+    pub omni: Option<(f64, f64, f64)>,
 }
 
 impl TypeMotion {
@@ -38,13 +46,19 @@ impl TypeMotion {
         let sp = &profile.server;
         let accel = (sp.max_dash_power * pt.dash_power_rate * pt.effort_max).min(sp.player_accel_max);
         let mut dash_table = [0.0; MAX_CYCLES + 1];
-        let (mut v, mut d) = (0.0_f64, 0.0);
-        for slot in dash_table.iter_mut().skip(1) {
+        let mut free_dash_table = [0.0; MAX_CYCLES + 1];
+        let (mut v, mut d, mut fv, mut fd) = (0.0_f64, 0.0, 0.0_f64, 0.0);
+        for n in 1..=MAX_CYCLES {
             v = (v + accel).min(pt.player_speed_max);
             d += v;
             v *= pt.player_decay;
-            *slot = d;
+            dash_table[n] = d;
+            fv += accel;
+            fd += fv;
+            fv *= pt.player_decay;
+            free_dash_table[n] = fd;
         }
+        let omni = profile.rules.dash_with_direction.then(|| (sp.side_dash_rate, sp.back_dash_rate, sp.dash_angle_step.max(1e-3).to_radians()));
         let stretch = if profile.rules.catch_stretch { pt.catchable_area_l_stretch } else { 1.0 };
         let l_max = sp.catchable_area_l * stretch;
         let l_min = sp.catchable_area_l * (2.0 - stretch);
@@ -57,8 +71,44 @@ impl TypeMotion {
             catch_sure_length: l_min.min(l_max),
             catch_max_length: l_max,
             dash_table,
+            free_dash_table,
+            omni,
         }
     }
+
+    /// Distance of `n` dashes from rest at effectiveness `rate` (scaled by
+    /// `scale` for a lower effort): exact below the speed cap, capped by the
+    /// full-rate table above it (an upper bound).
+    #[inline]
+    fn dash_distance(&self, n: usize, rate: f64, scale: f64) -> f64 {
+        if rate >= 1.0 {
+            return self.dash_table[n] * scale;
+        }
+        (self.free_dash_table[n] * rate).min(self.dash_table[n]) * scale
+    }
+
+    /// The dash effectiveness at `angle` (rad, relative to the body), rcss-physics 5.2.
+    #[inline]
+    pub fn dash_rate(&self, angle: f64) -> f64 {
+        let Some((side, back, _)) = self.omni else {
+            return if angle.abs() < 1e-9 { 1.0 } else { 0.0 };
+        };
+        let a = angle.abs().to_degrees();
+        if a <= 90.0 {
+            side + (1.0 - side) * (1.0 - a / 90.0)
+        } else {
+            back - (back - side) * (1.0 - (a - 90.0) / 90.0)
+        }
+    }
+}
+
+/// One way of running at a point: `turns` turns first, then dashes at
+/// `dash_dir` (rad, relative to the body after the turns), `cycles` in all.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunPlan {
+    pub turns: u32,
+    pub dash_dir: f64,
+    pub cycles: u32,
 }
 
 /// The reach model of one match: one [`TypeMotion`] per player type.
@@ -191,6 +241,88 @@ impl ReachModel {
         d2 <= reach * reach
     }
 
+    /// The angle (rad) the body can still turn in each of the next turns at
+    /// the player's current speed.
+    fn turn_capacities(&self, m: &Mover) -> [f64; MAX_TURNS] {
+        let t = self.motion(m.player_type);
+        let mut speed = m.vel.norm();
+        std::array::from_fn(|_| {
+            let c = PI / (1.0 + t.inertia_moment * speed);
+            speed *= t.decay;
+            c
+        })
+    }
+
+    /// The fastest way to have `target` within `radius` from the drift
+    /// point `from`, over turning 0..=4 times and then dashing straight
+    /// (v19: dashing at an angle, at that angle's effectiveness, so that a
+    /// goalie facing the ball needs no turn for a shot that passes it).
+    /// The dash direction is the target's, less the tolerance within which a
+    /// dash still passes within the radius. None beyond `MAX_CYCLES`.
+    pub fn plan_run(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<RunPlan> {
+        let t = self.motion(m.player_type);
+        let to = target - from;
+        let dist = to.norm();
+        if dist <= radius {
+            let cycles = if m.pos.dist(target) <= radius { 0 } else { 1 };
+            return Some(RunPlan { turns: 0, dash_dir: 0.0, cycles });
+        }
+        let scale = (m.effort / t.effort_max).clamp(0.1, 1.0);
+        let need = dist - radius;
+        let diff = normalize_angle(to.angle() - m.body);
+        let tolerance = math::asin((radius / dist).min(1.0)).max(0.21);
+        let caps = self.turn_capacities(m);
+        let mut best: Option<RunPlan> = None;
+        let mut turned = 0.0;
+        for turns in 0..=MAX_TURNS {
+            if turns > 0 {
+                turned += caps[turns - 1];
+            }
+            let left = (diff.abs() - turned).max(0.0);
+            // Any direction within the tolerance passes within the radius: the
+            // best of them is at one end (the rate is least at 90 deg).
+            let rate = match t.omni {
+                Some(_) => t.dash_rate((left - tolerance).max(0.0)).max(t.dash_rate((left + tolerance).min(PI))),
+                // Without angled dashes the last turn is taken as enough (as `turns` does).
+                None if left > tolerance && turns < MAX_TURNS => 0.0,
+                None => 1.0,
+            };
+            if rate <= 0.0 {
+                continue;
+            }
+            // Only a strictly faster plan replaces one with fewer turns.
+            let limit = best.map_or(MAX_CYCLES, |b| (b.cycles as usize).saturating_sub(1)).saturating_sub(turns);
+            let Some(n) = (1..=limit).find(|&n| t.dash_distance(n, rate, scale) >= need) else { continue };
+            let dir = match t.omni {
+                Some((_, _, step)) => (left * diff.signum() / step).round() * step,
+                None => 0.0,
+            };
+            best = Some(RunPlan { turns: turns as u32, dash_dir: dir, cycles: (turns + n) as u32 });
+            if left <= tolerance {
+                break;
+            }
+        }
+        best
+    }
+
+    /// Cycles to have `target` within `radius` with turns and angled dashes
+    /// ([`Self::plan_run`], capped at `MAX_CYCLES`).
+    pub fn cycles_to_omni(&self, m: &Mover, target: Vec2, radius: f64) -> u32 {
+        let from = self.inertia_point(m);
+        self.plan_run(m, from, target, radius).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+    }
+
+    /// Whether [`Self::plan_run`] has `target` within `radius` after `cycles` cycles.
+    pub fn can_reach_omni(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, cycles: usize) -> bool {
+        let t = self.motion(m.player_type);
+        let scale = (m.effort / t.effort_max).clamp(0.1, 1.0);
+        let bound = t.dash_table[cycles.min(MAX_CYCLES)] * scale + radius;
+        if from.dist_sq(target) > bound * bound {
+            return false;
+        }
+        self.plan_run(m, from, target, radius).is_some_and(|p| p.cycles as usize <= cycles)
+    }
+
     /// The first cycle `t` (1-based index into `path`, where `path[t]` is the
     /// ball after `t` steps) at which the player reaches the ball, and the
     /// point. None if not within the path.
@@ -236,7 +368,7 @@ impl ReachModel {
             let reached = if t == 0 {
                 m.pos.dist(b) <= reach
             } else {
-                self.can_reach(m, from, b, reach, t)
+                self.can_reach_omni(m, from, b, reach, t)
             };
             if reached {
                 return Some(t as u32);
@@ -305,6 +437,41 @@ mod tests {
         let mut out = [Vec2::ZERO; MAX_CYCLES + 1];
         let n = model.ball_path(pos, vel, Vec2::new(60.0, 40.0), &mut out);
         out[..n].to_vec()
+    }
+
+    #[test]
+    fn a_point_close_behind_is_reached_by_a_back_dash_sooner_than_by_turning() {
+        let (_, model) = model();
+        let me = standing(Vec2::ZERO, 0.0);
+        // 1.5 m to cover behind: back dashes accelerate 0.6 * 0.7 = 0.42 and
+        // cover 0.42, 1.008, 1.663 m; turning first costs a cycle, then
+        // 0.6, 1.44, 2.376 m.
+        let plan = model.plan_run(&me, me.pos, Vec2::new(-2.0, 0.0), 0.5).expect("a plan");
+        assert_eq!((plan.turns, plan.cycles), (0, 3), "{plan:?}");
+        assert!((plan.dash_dir.abs() - PI).abs() < 1e-9, "{plan:?}");
+        assert_eq!(model.cycles_to(&me, Vec2::new(-2.0, 0.0), 0.5), 4);
+        // Far behind, turning and running forward wins.
+        let far = model.plan_run(&me, me.pos, Vec2::new(-12.0, 0.0), 0.5).expect("a plan");
+        assert_eq!(far.turns, 1, "{far:?}");
+    }
+
+    #[test]
+    fn angled_dashes_never_slow_a_run_and_the_old_server_has_none() {
+        let (_, v19) = model();
+        let v11 = ReachModel::new(&Profile::v11(), &[]);
+        for body in [0.0, 45.0, 90.0, 135.0, 180.0, -100.0] {
+            for &(x, y) in &[(3.0, 0.0), (0.0, 3.0), (-2.0, 1.0), (-6.0, -4.0), (1.0, -8.0), (10.0, 10.0)] {
+                let mut me = standing(Vec2::ZERO, body);
+                me.vel = Vec2::new(0.3, -0.2);
+                let target = Vec2::new(x, y);
+                for radius in [0.0, 1.0, 2.0] {
+                    let forward = v19.cycles_to(&me, target, radius);
+                    let omni = v19.cycles_to_omni(&me, target, radius);
+                    assert!(omni <= forward, "body {body} target {target:?}: {omni} > {forward}");
+                    assert_eq!(v11.cycles_to_omni(&me, target, radius), v11.cycles_to(&me, target, radius), "v11, body {body} target {target:?}");
+                }
+            }
+        }
     }
 
     #[test]
