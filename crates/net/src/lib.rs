@@ -6,7 +6,9 @@
 //!   rcssserver client (helios-base, agent2d, goalmine's own team) and any
 //!   monitor can join it;
 //! * [`client`]: goalmine's team as ordinary rcssserver clients, one UDP
-//!   socket per player, against any server that speaks the protocol.
+//!   socket per player, against any server that speaks the protocol;
+//! * [`udp`]: epoll and recvmmsg, the system calls both sides' loops use.
 
 pub mod client;
 pub mod server;
+pub mod udp;

@@ -116,6 +116,16 @@ pub fn parse_message(bytes: &[u8]) -> Result<ServerMessage, MessageError> {
             };
         }
     }
+    // The messages of every cycle, read without building a tree: a team's
+    // eleven players get some 25 of them a cycle.
+    if let Some(rest) = text.strip_prefix(b"(see ") {
+        if let Some((time, _)) = leading_u32(rest) {
+            return Ok(ServerMessage::See { time });
+        }
+    }
+    if let Some(sb) = text.strip_prefix(b"(sense_body ").and_then(sense_body_fast) {
+        return Ok(ServerMessage::SenseBody(sb));
+    }
     let tree = sexp::parse(text)?;
     let items = tree.list().unwrap_or(&[]);
     let head = tree.head().ok_or_else(|| bad("a message name after `(`"))?;
@@ -166,6 +176,33 @@ fn referee_call(call: &str) -> RefereeCall {
     }
 }
 
+/// The unsigned integer that starts `text` and the rest after it, if a
+/// space or `)` ends it.
+fn leading_u32(text: &[u8]) -> Option<(u32, &[u8])> {
+    let digits = text.iter().take_while(|c| c.is_ascii_digit()).count();
+    if digits == 0 || digits > 9 || !matches!(text.get(digits), Some(b' ' | b')')) {
+        return None;
+    }
+    let v = text[..digits].iter().fold(0u32, |v, &c| v * 10 + u32::from(c - b'0'));
+    Some((v, &text[digits..]))
+}
+
+/// `(sense_body T ... (tackle (expires E) (count N)) ...)` as rcssserver
+/// prints it (v12+), after the head; None for anything else, which the
+/// general reader then takes (and judges).
+fn sense_body_fast(rest: &[u8]) -> Option<SenseBody> {
+    let (time, rest) = leading_u32(rest)?;
+    if !rest.ends_with(b")") || rest.iter().filter(|&&c| c == b'(').count() != rest.iter().filter(|&&c| c == b')').count() - 1 {
+        return None;
+    }
+    const TACKLE: &[u8] = b" (tackle (expires ";
+    let at = rest.windows(TACKLE.len()).position(|w| w == TACKLE)?;
+    let (tackle_expires, rest) = leading_u32(&rest[at + TACKLE.len()..])?;
+    let rest = rest.strip_prefix(b") (count ")?;
+    let (tackle_count, rest) = leading_u32(rest)?;
+    rest.starts_with(b"))").then_some(SenseBody { time, tackle_count, tackle_expires })
+}
+
 fn sense_body(items: &[Sexp<'_>]) -> Result<SenseBody, MessageError> {
     let mut sb = SenseBody { time: time_of(items, "`(sense_body T ...)`")?, ..Default::default() };
     for item in items.iter().skip(2) {
@@ -201,6 +238,15 @@ mod tests {
         assert!(matches!(parse_message(b"(server_param (audio_cut_dist 50))\0").unwrap(), ServerMessage::ParamLine(_)));
         let sb = b"(sense_body 95 (view_mode high normal) (stamina 7943.3 0.853022 130557) (speed 0.27 3) (head_angle 0) (kick 1) (dash 1) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 1) (change_view 0) (change_focus 0) (arm (movable 0) (expires 15) (target 4.4 0) (count 1)) (focus (target none) (count 0)) (tackle (expires 3) (count 2)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))\0";
         assert_eq!(parse_message(sb).unwrap(), ServerMessage::SenseBody(SenseBody { time: 95, tackle_count: 2, tackle_expires: 3 }));
+        // The general reader agrees with the quick one, and takes what it leaves.
+        let tree = sexp::parse(sb).unwrap();
+        assert_eq!(sense_body(tree.list().unwrap()).unwrap(), SenseBody { time: 95, tackle_count: 2, tackle_expires: 3 });
+        assert_eq!(parse_message(b"(sense_body 7 (tackle (expires 1) (count 4)))").unwrap(), ServerMessage::SenseBody(SenseBody { time: 7, tackle_count: 4, tackle_expires: 1 }));
+        assert_eq!(parse_message(b"(sense_body 7 (tackle (count 4) (expires 1)))").unwrap(), ServerMessage::SenseBody(SenseBody { time: 7, tackle_count: 4, tackle_expires: 1 }));
+        assert_eq!(parse_message(b"(sense_body 7 (kick 1))").unwrap(), ServerMessage::SenseBody(SenseBody { time: 7, ..Default::default() }));
+        assert!(parse_message(b"(sense_body 7 (tackle (expires 1) (count 4))").is_err());
+        assert_eq!(parse_message(b"(see 12 ((b) 10 0) ((f c) 3 4))").unwrap(), ServerMessage::See { time: 12 });
+        assert!(parse_message(b"(see x)").is_err());
     }
 
     #[test]

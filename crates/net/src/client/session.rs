@@ -257,46 +257,73 @@ impl<'a> Game<'a> {
         self.header.server.synch_mode
     }
 
-    /// One thread for the eleven sockets: poll(2) until any has datagrams,
-    /// read every socket dry, answer when the cycle is complete.
+    /// One thread for the eleven sockets: epoll until any has datagrams,
+    /// read each ready socket's queue in one call, answer when the cycle is
+    /// complete.
+    ///
+    /// In synch mode a server sends a cycle's messages in the same order
+    /// every cycle, so the player whose `(think)` came last is known from
+    /// the cycle before: the thread then sleeps on that socket alone and
+    /// reads the others once its think is in, rather than waking for each
+    /// of the team's some 40 datagrams. When that guess fails (the first
+    /// cycle, another server's order, a timeout) it waits on all sockets.
     fn run(&mut self, slots: &mut [Slot]) -> Result<(), ClientError> {
         use std::os::fd::AsRawFd;
-        let mut fds: Vec<libc::pollfd> = slots.iter().map(|s| libc::pollfd { fd: s.socket.as_raw_fd(), events: libc::POLLIN, revents: 0 }).collect();
-        let mut buf = vec![0u8; MAX_DATAGRAM];
+        let err = |unum: u8| move |source| ClientError::Socket { unum, source };
+        let mut epoll = crate::udp::Epoll::new().map_err(err(slots[0].id.unum))?;
+        for (i, s) in slots.iter().enumerate() {
+            epoll.add(s.socket.as_raw_fd(), i as u64).map_err(err(s.id.unum))?;
+        }
+        let mut batch = crate::udp::RecvBatch::new(MAX_DATAGRAM);
+        let mut ready = Vec::with_capacity(slots.len());
         let mut last_heard = Instant::now();
+        let mut last_think: Option<usize> = None;
         loop {
             let wait = match self.first_fresh {
                 Some(t) if !self.synch() => self.opts.realtime_wait.saturating_sub(t.elapsed()),
                 _ => Duration::from_millis(100),
             };
             let ms = i32::try_from(wait.as_micros().div_ceil(1000)).unwrap_or(i32::MAX);
-            // SAFETY: `fds` is a live array of `fds.len()` pollfd structs.
-            let ready = unsafe { libc::poll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, ms) };
-            if ready < 0 {
-                let e = std::io::Error::last_os_error();
-                if e.kind() == std::io::ErrorKind::Interrupted {
-                    continue;
-                }
-                return Err(ClientError::Socket { unum: slots[0].id.unum, source: e });
-            }
-            for i in 0..fds.len() {
-                if fds[i].revents == 0 {
-                    continue;
-                }
-                loop {
-                    let got = slots[i].socket.recv(&mut buf);
-                    match got {
-                        Ok(n) => {
-                            last_heard = Instant::now();
-                            self.on_datagram(slots, i, &buf[..n])?;
+            let mut got = 0;
+            match last_think.filter(|&k| self.synch() && !slots[k].think) {
+                Some(k) => {
+                    let mut fd = [libc::pollfd { fd: slots[k].socket.as_raw_fd(), events: libc::POLLIN, revents: 0 }];
+                    // SAFETY: `fd` is a live array of one pollfd.
+                    let r = unsafe { libc::poll(fd.as_mut_ptr(), 1, ms) };
+                    if r < 0 && std::io::Error::last_os_error().kind() != std::io::ErrorKind::Interrupted {
+                        return Err(ClientError::Socket { unum: slots[k].id.unum, source: std::io::Error::last_os_error() });
+                    }
+                    if r > 0 {
+                        let Some(n) = self.drain(slots, &mut batch, k)? else { return Ok(()) };
+                        got += n;
+                    }
+                    if r == 0 || slots[k].think {
+                        // The cycle's other datagrams are in (or something is amiss): read them all.
+                        for i in (0..slots.len()).filter(|&i| i != k) {
+                            let Some(n) = self.drain(slots, &mut batch, i)? else { return Ok(()) };
+                            got += n;
                         }
-                        Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => break,
-                        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                        // The server is gone (ECONNREFUSED on a connected socket).
-                        Err(_) if self.finished => return Ok(()),
-                        Err(e) => return Err(ClientError::Socket { unum: slots[i].id.unum, source: e }),
+                        if !slots.iter().all(|s| s.think) {
+                            last_think = None;
+                        }
                     }
                 }
+                None => {
+                    let missing: Vec<bool> = slots.iter().map(|s| !s.think).collect();
+                    ready.clear();
+                    ready.extend(epoll.wait(ms).map_err(err(slots[0].id.unum))?.map(|t| t as usize));
+                    for &i in &ready {
+                        let Some(n) = self.drain(slots, &mut batch, i)? else { return Ok(()) };
+                        got += n;
+                    }
+                    if slots.iter().all(|s| s.think) {
+                        // The last of those whose think came in this round, in the server's order.
+                        last_think = (0..slots.len()).rev().find(|&i| missing[i]);
+                    }
+                }
+            }
+            if got > 0 {
+                last_heard = Instant::now();
             }
             if self.finished {
                 return Ok(());
@@ -311,6 +338,23 @@ impl<'a> Game<'a> {
             if last_heard.elapsed() >= self.opts.silence_timeout {
                 return Err(ClientError::Silent { secs: self.opts.silence_timeout.as_secs_f64(), time: self.time });
             }
+        }
+    }
+
+    /// Reads and handles what is queued on player `i`'s socket; None: the
+    /// server is gone after time over (the end of a match).
+    fn drain(&mut self, slots: &mut [Slot], batch: &mut crate::udp::RecvBatch, i: usize) -> Result<Option<usize>, ClientError> {
+        use std::os::fd::AsRawFd;
+        match batch.recv(slots[i].socket.as_raw_fd()) {
+            Ok(n) => {
+                for k in 0..n {
+                    self.on_datagram(slots, i, batch.get(k))?;
+                }
+                Ok(Some(n))
+            }
+            // The server is gone (ECONNREFUSED on a connected socket).
+            Err(_) if self.finished => Ok(None),
+            Err(e) => Err(ClientError::Socket { unum: slots[i].id.unum, source: e }),
         }
     }
 
@@ -408,20 +452,24 @@ impl<'a> Game<'a> {
             self.cycles_answered += 1;
         }
         let profile = self.profile.clone();
+        let mut text = String::new();
         for s in slots.iter_mut() {
+            text.clear();
             if have_frame && s.fresh {
                 if let Some(profile) = &profile {
                     let obs = Observation { frame: self.view.frame(), me: s.id, profile, player_types: &self.player_types };
                     let cmd = self.team.act(&obs);
-                    let text = command_text(&cmd);
-                    if !text.is_empty() {
-                        send(&s.socket, &text, s.id.unum)?;
-                        self.commands_sent += u64::from(command_count(&cmd));
-                    }
+                    text.push_str(&command_text(&cmd));
+                    self.commands_sent += u64::from(command_count(&cmd));
                 }
             }
+            // One datagram for the cycle: the commands, then `(done)`
+            // (rcssserver parses a datagram's commands in order).
             if self.synch() && s.think {
-                send(&s.socket, "(done)", s.id.unum)?;
+                text.push_str("(done)");
+            }
+            if !text.is_empty() {
+                send(&s.socket, &text, s.id.unum)?;
             }
             s.fresh = false;
             s.think = false;

@@ -17,8 +17,8 @@ const SYNCH_TIMEOUT: Duration = Duration::from_millis(1250);
 /// Before kick-off in synch mode the server waits this long per cycle for
 /// clients to connect (rcssserver sleeps 50 ms while T <= 0).
 const SYNCH_IDLE: Duration = Duration::from_millis(50);
-/// How long a wait sleeps when nothing arrived.
-const POLL_SLEEP: Duration = Duration::from_micros(20);
+/// The longest a wait for datagrams blocks before `stop()` is asked again.
+const STOP_CHECK: Duration = Duration::from_millis(100);
 
 /// Collects the referee's calls of a step or a trainer action.
 pub(crate) struct CallSink<'a> {
@@ -64,7 +64,7 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
             if holding || (st.world.time == 0 && st.connected() == 0) {
                 idle(st, SYNCH_IDLE, stop)?;
                 if holding {
-                    sense(st);
+                    sense(st, false);
                 }
                 continue;
             }
@@ -73,18 +73,16 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
                 idle(st, SYNCH_IDLE, stop)?;
             }
             auto_kick_off(st);
-            sense(st);
+            sense(st, true);
             think_and_wait(st, stop)?;
         } else {
             auto_kick_off(st);
-            sense(st);
-            while Instant::now() < next_step {
+            sense(st, false);
+            while let Some(left) = next_step.checked_duration_since(Instant::now()).filter(|d| !d.is_zero()) {
                 if stop() {
                     return Ok(());
                 }
-                if st.receive_all()? == 0 {
-                    std::thread::sleep(Duration::from_millis(1).min(next_step.saturating_duration_since(Instant::now())));
-                }
+                st.wait_and_receive(left.min(STOP_CHECK))?;
             }
             next_step += step_interval(&st.world);
         }
@@ -99,21 +97,18 @@ fn step_interval(world: &World) -> Duration {
 /// Receives for `how_long` (synch mode before anyone is in).
 fn idle(st: &mut Stadium, how_long: Duration, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
     let until = Instant::now() + how_long;
-    while Instant::now() < until && !stop() {
-        if st.receive_all()? == 0 {
-            std::thread::sleep(Duration::from_millis(1));
+    while let Some(left) = until.checked_duration_since(Instant::now()).filter(|d| !d.is_zero()) {
+        if stop() {
+            break;
         }
+        st.wait_and_receive(left.min(STOP_CHECK))?;
     }
     Ok(())
 }
 
-/// Synch mode: `(think)` to every player, then read until each has sent `(done)`.
+/// Synch mode, after the players' `(think)` ([`sense`]): `(think)` to the
+/// coaches whose eye is on, then read until each has sent `(done)`.
 fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError> {
-    for i in 0..22 {
-        if st.world.players[i].enabled {
-            st.send_to_player(i, b"(think)");
-        }
-    }
     for who in [None, Some(goalmine_core::Side::Left), Some(goalmine_core::Side::Right)] {
         let eye = match who {
             None => st.trainer.as_ref().is_some_and(|c| c.eye),
@@ -124,24 +119,20 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
         }
     }
     let start = Instant::now();
-    let mut rounds = 0u32;
     loop {
-        let got = st.receive_all()?;
         let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done)
             || st.coach_conns().any(|c| c.eye && !c.done);
         if !waiting {
             return Ok(());
         }
-        if start.elapsed() > SYNCH_TIMEOUT {
+        let Some(left) = SYNCH_TIMEOUT.checked_sub(start.elapsed()) else {
             st.missed_cycles += 1;
             return Ok(());
-        }
-        rounds += 1;
-        if got == 0 && rounds.is_multiple_of(64) && stop() {
+        };
+        // Asleep in poll(2) until a datagram comes (rcssserver spins with
+        // 1 us sleeps; the kernel's wake-up is as prompt and costs no CPU).
+        if st.wait_and_receive(left.min(STOP_CHECK))? == 0 && stop() {
             return Ok(());
-        }
-        if got == 0 {
-            std::thread::sleep(POLL_SLEEP);
         }
     }
 }
@@ -249,15 +240,21 @@ pub(crate) fn announce_calls(st: &mut Stadium) {
 }
 
 /// Each connected player's sensors for the state the last step left:
-/// sense_body, fullstate, what it hears, then its synchronous see; then one
-/// cycle's worth of the asynchronous visual timer.
-fn sense(st: &mut Stadium) {
+/// sense_body, fullstate, what it hears, then its synchronous see, and with
+/// `think` (synch mode) `(think)`; then one cycle's worth of the
+/// asynchronous visual timer.
+///
+/// rcssserver sends every player's sensors, then every `(think)`. A client
+/// sees the same sequence on its socket either way; a player's messages
+/// back to back let its team's thread wake once for them, not once for
+/// each datagram as the others' sensors are being sent.
+fn sense(st: &mut Stadium, think: bool) {
     let start = Instant::now();
-    sense_untimed(st);
+    sense_untimed(st, think);
     st.timing.sense += start.elapsed();
 }
 
-fn sense_untimed(st: &mut Stadium) {
+fn sense_untimed(st: &mut Stadium, think: bool) {
     // The players' part of fullstate is the same for every receiver: built once.
     let mut cache: [Option<Vec<u8>>; 2] = [None, None];
     for i in 0..22 {
@@ -284,6 +281,9 @@ fn sense_untimed(st: &mut Stadium) {
                 slot.see_counter = 0;
                 send_see(st, i);
             }
+        }
+        if think {
+            st.send_to_player(i, b"(think)");
         }
     }
     for (k, c) in cache.into_iter().enumerate() {

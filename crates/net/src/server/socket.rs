@@ -4,6 +4,8 @@
 
 use std::io;
 use std::net::{SocketAddr, UdpSocket};
+use std::os::fd::{AsRawFd, RawFd};
+use std::time::Duration;
 
 /// The most bytes the server reads of one datagram (rcssserver's `MaxMesg`).
 pub const MAX_MESSAGE: usize = 8192;
@@ -26,6 +28,10 @@ impl ClientSocket {
 
     pub fn peer(&self) -> SocketAddr {
         self.peer
+    }
+
+    pub fn fd(&self) -> RawFd {
+        self.socket.as_raw_fd()
     }
 
     /// Sends `msg` plus the terminating NUL, built in `scratch` (no allocation
@@ -62,6 +68,10 @@ impl Listener {
 
     pub fn local_addr(&self) -> io::Result<SocketAddr> {
         self.socket.local_addr()
+    }
+
+    pub fn fd(&self) -> RawFd {
+        self.socket.as_raw_fd()
     }
 
     /// The next pending datagram and its sender.
@@ -105,6 +115,34 @@ fn send_buffer(socket: &UdpSocket, buf: &[u8], to: Option<SocketAddr>) -> io::Re
             Err(e) => return Err(e),
         }
     }
+}
+
+/// Blocks until one of `fds` is readable (or has an error to report) or
+/// `timeout` has passed; returns how many are ready. Negative fds are
+/// skipped, so a slot without a socket can keep its place in the array.
+/// Waiting in the kernel rather than polling every socket in a loop is what
+/// keeps synch mode's idle time off the CPU.
+pub fn wait_readable(fds: &mut [libc::pollfd], timeout: Duration) -> io::Result<usize> {
+    let ts = libc::timespec {
+        tv_sec: timeout.as_secs().min(i64::MAX as u64) as libc::time_t,
+        tv_nsec: libc::c_long::from(timeout.subsec_nanos() as i32),
+    };
+    loop {
+        // SAFETY: `fds` is a live array of `fds.len()` pollfd structs and `ts` a valid timespec.
+        let r = unsafe { libc::ppoll(fds.as_mut_ptr(), fds.len() as libc::nfds_t, &ts, std::ptr::null()) };
+        if r >= 0 {
+            return Ok(r as usize);
+        }
+        let e = io::Error::last_os_error();
+        if e.kind() != io::ErrorKind::Interrupted {
+            return Err(e);
+        }
+    }
+}
+
+/// A pollfd waiting for input on `fd` (-1: none).
+pub fn pollfd(fd: RawFd) -> libc::pollfd {
+    libc::pollfd { fd, events: libc::POLLIN, revents: 0 }
 }
 
 /// The bytes of a received datagram as text to parse: cut at the first NUL,

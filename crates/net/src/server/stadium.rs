@@ -5,7 +5,7 @@
 use super::init::{self, InitError, PlayerPortHello};
 use super::params::{self, ObservationLengths, ProtocolParams};
 use super::player::{self, Context, Replies, Slot, ViewWidth};
-use super::socket::{message_text, ClientSocket, Listener, MAX_MESSAGE};
+use super::socket::{message_text, pollfd, wait_readable, ClientSocket, Listener, MAX_MESSAGE};
 use super::{ServeConfig, ServeError, ServeReport, ServerPorts};
 use goalmine_core::{PlayMode, PlayerId, Rng, Side};
 use super::see::{self, Landmark};
@@ -48,6 +48,8 @@ pub(crate) struct Stadium {
     pub msg: Vec<u8>,
     pub scratch: Vec<u8>,
     pub(super) recv_buf: Vec<u8>,
+    /// The poll(2) set, reused.
+    pollfds: Vec<libc::pollfd>,
     replies: Replies,
     text_replies: Vec<Vec<u8>>,
     pub missed_cycles: u64,
@@ -162,6 +164,7 @@ impl Stadium {
             msg: Vec::with_capacity(MAX_MESSAGE),
             scratch: Vec::with_capacity(MAX_MESSAGE),
             recv_buf: vec![0; MAX_MESSAGE],
+            pollfds: Vec::new(),
             replies: Vec::new(),
             text_replies: Vec::new(),
             missed_cycles: 0,
@@ -269,19 +272,35 @@ impl Stadium {
         self.world.players[i].enabled = false;
     }
 
-    /// Reads everything pending on every socket; returns the datagrams read.
-    pub fn receive_all(&mut self) -> Result<usize, ServeError> {
-        let start = std::time::Instant::now();
-        let n = self.receive_all_untimed()?;
-        if n > 0 {
-            self.timing.receive += start.elapsed();
+    /// Waits up to `timeout` until any socket has a datagram, then reads the
+    /// sockets that have one; returns the datagrams read (0: timed out).
+    pub fn wait_and_receive(&mut self, timeout: std::time::Duration) -> Result<usize, ServeError> {
+        let mut fds = std::mem::take(&mut self.pollfds);
+        fds.clear();
+        // Players first, at their index; then every other socket.
+        fds.extend(self.slots.iter().map(|s| pollfd(s.socket.as_ref().map_or(-1, ClientSocket::fd))));
+        fds.extend(self.coach_conns().map(|c| pollfd(c.socket.fd())));
+        fds.extend(self.monitors.iter().map(|m| pollfd(m.socket.fd())));
+        fds.extend([&self.player_port, &self.trainer_port, &self.olcoach_port].map(|l| pollfd(l.fd())));
+        let ready = wait_readable(&mut fds, timeout);
+        let players: [bool; 22] = std::array::from_fn(|i| fds[i].revents != 0);
+        let others = fds[22..].iter().any(|f| f.revents != 0);
+        self.pollfds = fds;
+        ready.map_err(|source| ServeError::Io { what: "sockets (poll)", source })?;
+        if !others && !players.contains(&true) {
+            return Ok(0);
         }
+        let start = std::time::Instant::now();
+        let n = self.receive_untimed(&players, others)?;
+        self.timing.receive += start.elapsed();
         Ok(n)
     }
 
-    fn receive_all_untimed(&mut self) -> Result<usize, ServeError> {
+    /// Reads the players' sockets marked in `players` dry, and, with
+    /// `others`, the coaches', monitors' and the well-known ports.
+    fn receive_untimed(&mut self, players: &[bool; 22], others: bool) -> Result<usize, ServeError> {
         let mut n = 0;
-        for i in 0..22 {
+        for i in (0..22).filter(|&i| players[i]) {
             while let Some(sock) = self.slots[i].socket.as_ref() {
                 let mut buf = std::mem::take(&mut self.recv_buf);
                 let got = sock.recv(&mut buf).map(|d| d.map(<[u8]>::len));
@@ -298,6 +317,10 @@ impl Stadium {
                 }
                 self.recv_buf = buf;
             }
+        }
+        if !others {
+            self.datagrams += n as u64;
+            return Ok(n);
         }
         n += self.receive_coaches();
         n += self.receive_monitors();

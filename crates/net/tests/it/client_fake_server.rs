@@ -112,7 +112,11 @@ impl FakeServer {
                 let mut buf = [0u8; 8192];
                 while let Ok(len) = p.socket.recv(&mut buf) {
                     let t = text(&buf[..len]);
-                    if t == "(done)" {
+                    // The team sends a cycle's commands and `(done)` in one datagram.
+                    if let Some(commands) = t.strip_suffix("(done)") {
+                        if !commands.is_empty() {
+                            got.push(commands.to_string());
+                        }
                         break;
                     }
                     got.push(t);
@@ -287,7 +291,7 @@ fn in_real_time_every_player_answers_within_the_cycle_without_done() {
     for t in 0..3 {
         let answers = server.cycle(&frame);
         for (p, got) in server.players.iter().zip(&answers) {
-            assert!(!got.iter().any(|d| d == "(done)"), "no (done) in real time: {got:?}");
+            assert!(!got.iter().any(|d| d.contains("(done)")), "no (done) in real time: {got:?}");
             if t == 0 {
                 assert!(got.len() == 1 && got[0].starts_with("(move "), "unum {}: {got:?}", p.unum);
             }
