@@ -8,7 +8,7 @@ mod value;
 pub use player::{player_type_of, PlayerParams, PlayerType};
 pub use server::{NoiseModel, OffsideRule, Rules, ServerParams};
 pub(crate) use value::param_table;
-pub use value::{format_float, push_float, ParamType, ParamValue};
+pub use value::{format_float, push_float, push_int, push_uint, ParamType, ParamValue};
 
 use serde::{Deserialize, Serialize};
 

@@ -43,23 +43,46 @@ pub fn push_float(out: &mut Vec<u8>, v: f64) {
         let _ = write!(out, "{v}");
         return;
     }
-    let start = out.len();
-    // Fast path, one formatting: the decimal exponent by exact comparison.
-    // A rounding that carries into the next power of ten only adds a zero
-    // that the trimming removes, except at 1e6 (exponent form in C++).
+    // Fast path, no formatting machinery: the decimal exponent by exact
+    // comparison, then v scaled to six digits and rounded as an integer.
+    // The scaled product is within half an ulp (< 6e-11 below 1e6) of the
+    // exact one, so the rounding is the exact decimal rounding unless the
+    // fraction is within 1e-9 of one half; those go the exact way below.
     const POW10: [f64; 10] = [1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5];
+    const SCALE: [f64; 10] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9];
     let a = v.abs();
     if (1e-4..1e6).contains(&a) {
         let k = POW10.iter().rposition(|&p| a >= p).unwrap_or(0);
         let decimals = 9 - k;
-        let _ = write!(out, "{:.*}", decimals, v);
-        let int_digits = out[start..].iter().take_while(|&&c| c != b'.').filter(|c| c.is_ascii_digit()).count();
-        if int_digits <= 6 {
-            trim_fraction(out, start);
+        let scaled = a * SCALE[decimals];
+        let fraction = scaled - scaled.floor();
+        // A carry to 1e6 with no decimals is 1e+06 in C++: the exact way.
+        if (fraction - 0.5).abs() > 1e-9 && (decimals > 0 || scaled < 999_999.5) {
+            let digits = scaled.round() as u64;
+            if v < 0.0 {
+                out.push(b'-');
+            }
+            let unit = SCALE[decimals] as u64;
+            push_uint(out, digits / unit);
+            let mut frac = digits % unit;
+            if frac != 0 {
+                let mut places = decimals;
+                while frac.is_multiple_of(10) {
+                    frac /= 10;
+                    places -= 1;
+                }
+                out.push(b'.');
+                let mut buf = [b'0'; 9];
+                for slot in buf[..places].iter_mut().rev() {
+                    *slot = b'0' + (frac % 10) as u8;
+                    frac /= 10;
+                }
+                out.extend_from_slice(&buf[..places]);
+            }
             return;
         }
-        out.truncate(start);
     }
+    let start = out.len();
     // Round to 6 significant digits first: the rounding may carry into the
     // next power of ten (999999.7 -> 1e+06), which fixes the notation.
     let _ = write!(out, "{:.5e}", v);
@@ -76,6 +99,29 @@ pub fn push_float(out: &mut Vec<u8>, v: f64) {
         trim_fraction(out, start);
         let _ = write!(out, "e{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs());
     }
+}
+
+/// The decimal digits of `n`, without the formatting machinery.
+pub fn push_uint(out: &mut Vec<u8>, mut n: u64) {
+    let mut digits = [0u8; 20];
+    let mut k = digits.len();
+    loop {
+        k -= 1;
+        digits[k] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&digits[k..]);
+}
+
+/// The decimal digits of `v`, with `-` when negative.
+pub fn push_int(out: &mut Vec<u8>, v: i64) {
+    if v < 0 {
+        out.push(b'-');
+    }
+    push_uint(out, v.unsigned_abs());
 }
 
 /// Drops trailing fractional zeros (and a bare point) after `start`.
@@ -241,6 +287,23 @@ mod tests {
             x ^= x << 17;
             let mantissa = (x >> 11) as f64 / (1u64 << 53) as f64;
             let v = (mantissa * 10.0) * 10f64.powi((i % 13) - 6) * if i % 2 == 0 { 1.0 } else { -1.0 };
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+        }
+        // Halves at the sixth digit (exact and near), carries into the next
+        // power of ten, the ends of the fast range.
+        for v in [
+            9.999995, 9.9999951, 99999.95, 0.000099999996, 999999.49, 0.1, 1e-4, 123456.5, 0.30000000000000004, 0.5, 2.5, 1.0000005,
+            1.234565, 0.0001234565, 999999.5, 999999.4999999, 99999.949999999, 0.99999995, 1e6, 999999.0,
+            0.000999999, 0.0009999995, 12.0, 100.0, 1e5, 99999.5,
+        ] {
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+            assert_eq!(format_float(-v), reference(-v), "{v:e}");
+        }
+        // Six-digit decimals printed back exactly, as the sensors' quantised values are.
+        for i in 0..100_000u32 {
+            let v = f64::from(i) * 0.01 - 500.0;
+            assert_eq!(format_float(v), reference(v), "{v:e}");
+            let v = f64::from(i) * 1e-6;
             assert_eq!(format_float(v), reference(v), "{v:e}");
         }
         for v in [9.999995, 9.9999951, 99999.95, 0.000099999996, 999999.49, 0.1, 1e-4, 123456.5, 0.30000000000000004] {

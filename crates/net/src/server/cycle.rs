@@ -119,19 +119,49 @@ fn think_and_wait(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), Serve
         }
     }
     let start = Instant::now();
+    let pending = |st: &Stadium| -> [bool; 22] {
+        std::array::from_fn(|i| st.slots[i].socket.is_some() && st.world.players[i].enabled && !st.slots[i].done)
+    };
     loop {
-        let waiting = st.slots.iter().any(|s| s.socket.is_some() && st.world.players[s.id.index()].enabled && !s.done)
-            || st.coach_conns().any(|c| c.eye && !c.done);
-        if !waiting {
+        let before = pending(st);
+        let coaches = st.coach_conns().any(|c| c.eye && !c.done);
+        if !before.contains(&true) && !coaches {
             return Ok(());
         }
         let Some(left) = SYNCH_TIMEOUT.checked_sub(start.elapsed()) else {
             st.missed_cycles += 1;
+            st.last_done = None;
             return Ok(());
         };
+        let left = left.min(STOP_CHECK);
         // Asleep in poll(2) until a datagram comes (rcssserver spins with
         // 1 us sleeps; the kernel's wake-up is as prompt and costs no CPU).
-        if st.wait_and_receive(left.min(STOP_CHECK))? == 0 && stop() {
+        // The clients answer in the same order every cycle: when the one
+        // whose (done) came last is known, sleep on its socket alone, then
+        // read what every socket has, instead of waking for each answer.
+        let got = match st.last_done.filter(|&k| before[k] && !coaches) {
+            Some(k) => {
+                if st.wait_for_player(k, left)? {
+                    let got = st.wait_and_receive(Duration::ZERO)?;
+                    if pending(st).contains(&true) {
+                        st.last_done = None;
+                    }
+                    got
+                } else {
+                    st.last_done = None;
+                    0
+                }
+            }
+            None => {
+                let got = st.wait_and_receive(left)?;
+                let after = pending(st);
+                if !after.contains(&true) {
+                    st.last_done = (0..22).rev().find(|&i| before[i]);
+                }
+                got
+            }
+        };
+        if got == 0 && stop() {
             return Ok(());
         }
     }
@@ -261,6 +291,7 @@ fn sense_untimed(st: &mut Stadium, think: bool) {
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
             continue;
         }
+        st.batch_for(i);
         body::sense_body(&mut st.msg, &st.world, &st.slots[i]);
         st.send_msg_to_player(i);
         if st.config.fullstate_for(st.slots[i].id.side) {
@@ -285,6 +316,7 @@ fn sense_untimed(st: &mut Stadium, think: bool) {
         if think {
             st.send_to_player(i, b"(think)");
         }
+        st.flush_batch();
     }
     for (k, c) in cache.into_iter().enumerate() {
         if let Some(b) = c {

@@ -43,6 +43,46 @@ impl ClientSocket {
         send_buffer(&self.socket, scratch, None)
     }
 
+    /// Sends every message of `outbox`, in order, with as few sendmmsg
+    /// calls as it takes (one, mostly). An error means the client is gone.
+    pub fn send_all(&self, outbox: &Outbox) -> io::Result<()> {
+        const CHUNK: usize = 16;
+        let mut next = 0;
+        let mut tries = 0;
+        while next < outbox.ends.len() {
+            let upto = (next + CHUNK).min(outbox.ends.len());
+            let mut iovs = [libc::iovec { iov_base: std::ptr::null_mut(), iov_len: 0 }; CHUNK];
+            for (iov, k) in iovs.iter_mut().zip(next..upto) {
+                let start = if k == 0 { 0 } else { outbox.ends[k - 1] };
+                let msg = &outbox.bytes[start..outbox.ends[k]];
+                *iov = libc::iovec { iov_base: msg.as_ptr() as *mut libc::c_void, iov_len: msg.len() };
+            }
+            // SAFETY: an all-zero mmsghdr is a valid empty one (no address: the socket is connected).
+            let mut hdrs: [libc::mmsghdr; CHUNK] = unsafe { std::mem::zeroed() };
+            for (h, iov) in hdrs.iter_mut().zip(iovs.iter_mut()) {
+                h.msg_hdr.msg_iov = iov;
+                h.msg_hdr.msg_iovlen = 1;
+            }
+            // SAFETY: the first `upto - next` headers each point to one iovec over live bytes of `outbox`.
+            let sent = unsafe { libc::sendmmsg(self.socket.as_raw_fd(), hdrs.as_mut_ptr(), (upto - next) as libc::c_uint, 0) };
+            if sent > 0 {
+                next += sent as usize;
+                continue;
+            }
+            let e = io::Error::last_os_error();
+            match e.kind() {
+                io::ErrorKind::Interrupted => {}
+                // A full socket buffer: wait a moment rather than lose a message.
+                io::ErrorKind::WouldBlock if tries < 100 => {
+                    tries += 1;
+                    std::thread::sleep(std::time::Duration::from_micros(50));
+                }
+                _ => return Err(e),
+            }
+        }
+        Ok(())
+    }
+
     /// The next pending datagram (`Ok(None)` when there is none).
     pub fn recv<'b>(&self, buf: &'b mut [u8]) -> io::Result<Option<&'b [u8]>> {
         match self.socket.recv(buf) {
@@ -50,6 +90,33 @@ impl ClientSocket {
             Err(e) if e.kind() == io::ErrorKind::WouldBlock => Ok(None),
             Err(e) => Err(e),
         }
+    }
+}
+
+/// A client's messages of one moment, gathered to go out together
+/// ([`ClientSocket::send_all`]): each is still its own datagram, with its
+/// NUL, but the kernel is entered once for them all.
+#[derive(Debug, Default)]
+pub struct Outbox {
+    bytes: Vec<u8>,
+    /// The end of each message in `bytes` (its NUL included).
+    ends: Vec<usize>,
+}
+
+impl Outbox {
+    pub fn push(&mut self, msg: &[u8]) {
+        self.bytes.extend_from_slice(msg);
+        self.bytes.push(0);
+        self.ends.push(self.bytes.len());
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+
+    pub fn clear(&mut self) {
+        self.bytes.clear();
+        self.ends.clear();
     }
 }
 

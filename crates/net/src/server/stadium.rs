@@ -5,7 +5,7 @@
 use super::init::{self, InitError, PlayerPortHello};
 use super::params::{self, ObservationLengths, ProtocolParams};
 use super::player::{self, Context, Replies, Slot, ViewWidth};
-use super::socket::{message_text, pollfd, wait_readable, ClientSocket, Listener, MAX_MESSAGE};
+use super::socket::{message_text, pollfd, wait_readable, ClientSocket, Listener, Outbox, MAX_MESSAGE};
 use super::{ServeConfig, ServeError, ServeReport, ServerPorts};
 use goalmine_core::{PlayMode, PlayerId, Rng, Side};
 use super::see::{self, Landmark};
@@ -15,6 +15,7 @@ use super::monitor::MonitorConn;
 use goalmine_engine::{RefereeCall, World};
 use goalmine_log::rcl::Sender;
 use goalmine_log::{Header, LogRecorder, RecordOptions};
+use crate::udp::RecvBatch;
 use std::io::Write;
 use std::net::SocketAddr;
 
@@ -50,6 +51,14 @@ pub(crate) struct Stadium {
     pub(super) recv_buf: Vec<u8>,
     /// The poll(2) set, reused.
     pollfds: Vec<libc::pollfd>,
+    /// While a player's sensors are being sent ([`Stadium::batch_for`]):
+    /// that player and its messages so far.
+    outbox: Outbox,
+    outbox_for: Option<usize>,
+    /// Synch mode: the player whose `(done)` completed the last cycle.
+    pub last_done: Option<usize>,
+    /// recvmmsg's buffers for the players' sockets.
+    recv_batch: Option<RecvBatch>,
     replies: Replies,
     text_replies: Vec<Vec<u8>>,
     pub missed_cycles: u64,
@@ -165,6 +174,10 @@ impl Stadium {
             scratch: Vec::with_capacity(MAX_MESSAGE),
             recv_buf: vec![0; MAX_MESSAGE],
             pollfds: Vec::new(),
+            outbox: Outbox::default(),
+            outbox_for: None,
+            recv_batch: None,
+            last_done: None,
             replies: Vec::new(),
             text_replies: Vec::new(),
             missed_cycles: 0,
@@ -254,9 +267,34 @@ impl Stadium {
     /// Sends `msg` to player `i`; a failed send (the client is gone) drops it.
     pub fn send_to_player(&mut self, i: usize, msg: &[u8]) {
         let Some(sock) = self.slots[i].socket.as_ref() else { return };
+        if self.outbox_for == Some(i) {
+            self.outbox.push(msg);
+            return;
+        }
         if sock.send(msg, &mut self.scratch).is_err() {
             self.drop_player(i);
         }
+    }
+
+    /// From now on the messages to player `i` wait in the outbox until
+    /// [`Stadium::flush_batch`] sends them with one system call (a cycle's
+    /// sense_body, fullstate, see, hear and think).
+    pub fn batch_for(&mut self, i: usize) {
+        self.flush_batch();
+        self.outbox_for = Some(i);
+    }
+
+    /// Sends the batched messages; a failure (the client is gone) drops the player.
+    pub fn flush_batch(&mut self) {
+        let Some(i) = self.outbox_for.take() else { return };
+        if !self.outbox.is_empty() {
+            if let Some(sock) = self.slots[i].socket.as_ref() {
+                if sock.send_all(&self.outbox).is_err() {
+                    self.drop_player(i);
+                }
+            }
+        }
+        self.outbox.clear();
     }
 
     /// Sends the message in `self.msg` to player `i`.
@@ -296,28 +334,38 @@ impl Stadium {
         Ok(n)
     }
 
+    /// Waits up to `timeout` until player `i`'s socket has a datagram
+    /// (false: it timed out, or the player has no socket); reads nothing.
+    pub fn wait_for_player(&mut self, i: usize, timeout: std::time::Duration) -> Result<bool, ServeError> {
+        let Some(sock) = self.slots[i].socket.as_ref() else { return Ok(false) };
+        let mut fd = [pollfd(sock.fd())];
+        let ready = wait_readable(&mut fd, timeout).map_err(|source| ServeError::Io { what: "sockets (poll)", source })?;
+        Ok(ready > 0)
+    }
+
     /// Reads the players' sockets marked in `players` dry, and, with
     /// `others`, the coaches', monitors' and the well-known ports.
     fn receive_untimed(&mut self, players: &[bool; 22], others: bool) -> Result<usize, ServeError> {
         let mut n = 0;
+        let mut batch = self.recv_batch.take().unwrap_or_else(|| RecvBatch::new(MAX_MESSAGE));
         for i in (0..22).filter(|&i| players[i]) {
+            // A socket's whole queue per call; a full batch may have more behind it.
             while let Some(sock) = self.slots[i].socket.as_ref() {
-                let mut buf = std::mem::take(&mut self.recv_buf);
-                let got = sock.recv(&mut buf).map(|d| d.map(<[u8]>::len));
-                match got {
-                    Ok(Some(len)) => {
-                        self.player_datagram(i, &buf[..len]);
-                        n += 1;
-                    }
-                    Ok(None) => {
-                        self.recv_buf = buf;
-                        break;
+                match batch.recv(sock.fd()) {
+                    Ok(got) => {
+                        for k in 0..got {
+                            self.player_datagram(i, batch.get(k));
+                        }
+                        n += got;
+                        if got < RecvBatch::CAPACITY {
+                            break;
+                        }
                     }
                     Err(_) => self.drop_player(i),
                 }
-                self.recv_buf = buf;
             }
         }
+        self.recv_batch = Some(batch);
         if !others {
             self.datagrams += n as u64;
             return Ok(n);
