@@ -238,7 +238,9 @@ pub fn fullstate_players(out: &mut Vec<u8>, world: &World, slots: &[Slot], focus
 #[cfg(test)]
 mod tests {
     use super::*;
+    use super::super::player::ViewWidth;
     use goalmine_core::{PlayerId, Profile, Vec2};
+    use std::f64::consts::PI;
 
     fn world_with(id: PlayerId) -> World {
         let mut w = World::new(Profile::v19(), 1).unwrap();
@@ -281,5 +283,170 @@ mod tests {
         let text = String::from_utf8(out).unwrap();
         assert!(text.starts_with("(fullstate 2 (pmode before_kick_off) (vmode high normal) (count 0 0 0 0 0 0 0 0 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 0 0 0 0) ((p l 1 0) -50 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))"), "{text}");
         assert!(text.ends_with("((p r 1 g 0) 3 -37 0 0 180 0 (focus_point 0 0) (stamina 8000 1 1 130600)))"), "{text}");
+    }
+
+    /// C++'s `ostream << double` at its default precision, from Rust's
+    /// exact exponent form (`%g`'s rule: fixed notation for decimal
+    /// exponents -4..5, trailing zeros dropped), written without
+    /// `push_float`. Zero prints `0` either sign, as goalmine serve prints it.
+    fn cpp_double(v: f64) -> String {
+        if v == 0.0 {
+            return "0".into();
+        }
+        let e = format!("{v:.5e}");
+        let (mantissa, exp) = e.split_once('e').unwrap();
+        let exp: i32 = exp.parse().unwrap();
+        let trim = |t: &str| if t.contains('.') { t.trim_end_matches('0').trim_end_matches('.').to_string() } else { t.to_string() };
+        if (-4..6).contains(&exp) {
+            trim(&format!("{:.*}", (5 - exp) as usize, v))
+        } else {
+            format!("{}e{}{:02}", trim(mantissa), if exp < 0 { '-' } else { '+' }, exp.abs())
+        }
+    }
+
+    /// A fullstate printed the plain way, one receiver at a time, with
+    /// `format!` (rcss-protocol.md section 6).
+    fn fullstate_reference(world: &World, slots: &[Slot], me: usize) -> String {
+        let n = cpp_double;
+        let slot = &slots[me];
+        let p = &world.players[me];
+        let c = &p.counters;
+        let mode = match (world.play_mode, world.referee.holder) {
+            (PlayMode::FreeKickL, Some(_)) => "goalie_catch_ball_l".to_string(),
+            (PlayMode::FreeKickR, Some(_)) => "goalie_catch_ball_r".to_string(),
+            (m, _) => m.name().to_string(),
+        };
+        let q = if p.view_quality == ViewQuality::High { "high" } else { "low" };
+        let mut t = format!(
+            "(fullstate {} (pmode {mode}) (vmode {q} {}) (count {} {} {} {} {} {} {} {}",
+            world.time,
+            slot.view.name(),
+            c.kick,
+            c.dash,
+            c.turn,
+            c.catch,
+            c.moves,
+            c.turn_neck,
+            c.change_view,
+            c.say
+        );
+        if slot.version >= 18 {
+            t += &format!(" {}", c.change_focus);
+        }
+        let (dist, dir) = match slot.arm.target.filter(|_| slot.arm.expires > 0) {
+            Some(target) => {
+                let rel = target - p.pos;
+                (rel.norm(), normalize_angle(rel.angle() - p.body - p.neck).to_degrees().round_ties_even())
+            }
+            None => (0.0, 0.0),
+        };
+        t += &format!(") (arm (movable {}) (expires {}) (target {} {}) (count {}))", slot.arm.movable, slot.arm.expires, n(dist), dir, c.pointto);
+        let us = slot.id.side.index();
+        t += &format!(" (score {} {})", world.score[us], world.score[1 - us]);
+        let b = &world.ball;
+        t += &format!(" ((b) {} {} {} {})", n(b.pos.x), n(b.pos.y), n(b.vel.x), n(b.vel.y));
+        for (q, s) in world.players.iter().zip(slots).filter(|(q, _)| q.enabled) {
+            let side = if q.id.side == Side::Left { "l" } else { "r" };
+            let goalie = if q.goalie { " g" } else { "" };
+            t += &format!(" ((p {side} {}{goalie} {})", q.id.unum, q.player_type);
+            for v in [q.pos.x, q.pos.y, q.vel.x, q.vel.y, q.body.to_degrees(), q.neck.to_degrees()] {
+                t += &format!(" {}", n(v));
+            }
+            if let Some(target) = s.arm.target.filter(|_| s.arm.expires > 0) {
+                let rel = target - q.pos;
+                t += &format!(" {} {}", n(rel.norm()), n(normalize_angle(rel.angle() - q.body - q.neck)));
+            }
+            if slot.version >= 18 {
+                t += &format!(" (focus_point {} {})", n(s.focus.0), n(s.focus.1));
+            }
+            t += &format!(" (stamina {} {} {} {})", n(q.stamina), n(q.effort), n(q.recovery), n(q.capacity));
+            let action = if q.tackle_cycles > 0 {
+                " t"
+            } else if s.kick_marker {
+                " k"
+            } else if q.foul_cycles > 0 {
+                " f"
+            } else {
+                ""
+            };
+            let card = if q.red_card {
+                " r"
+            } else if q.yellow_card {
+                " y"
+            } else {
+                ""
+            };
+            t += &format!("{action}{card})");
+        }
+        t + ")"
+    }
+
+    /// The server's way (the ball and players printed once per protocol
+    /// generation and shared by the cycle's receivers, [`push_float`]'s fast
+    /// path) gives the very bytes of the plain way, on many random states.
+    #[test]
+    fn the_shared_fullstate_equals_the_plain_one_byte_for_byte() {
+        use goalmine_core::Rng;
+        let mut rng = Rng::new(20_261_221);
+        let mut w = World::new(Profile::v19(), 3).unwrap();
+        for i in 0..22 {
+            w.connect(PlayerId::from_index(i), i % 11 == 0);
+        }
+        let mut slots: Vec<Slot> = (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect();
+        // Values where printing is delicate: halves at the 6th digit, the
+        // carry into 1e+06, the ends of fixed notation, signed zeros.
+        let special = [0.0, -0.0, 0.5, 123456.5, 999999.7, 1e-4, 9.99999e-5, 1e-7, -2.5e-7, 99.99996, 0.1, 130600.0, 1e6, 52.5];
+        let mut value = |rng: &mut Rng, lo: f64, hi: f64| {
+            if rng.below(12) == 0 {
+                special[rng.below(special.len())] * if rng.below(2) == 0 { 1.0 } else { -1.0 }
+            } else {
+                rng.uniform(lo, hi)
+            }
+        };
+        let modes = [PlayMode::PlayOn, PlayMode::KickOffL, PlayMode::FreeKickL, PlayMode::FreeKickR, PlayMode::GoalKickR, PlayMode::BeforeKickOff, PlayMode::TimeOver];
+        let (mut players, mut out) = (Vec::new(), Vec::new());
+        for round in 0..100 {
+            w.time = rng.below(6000) as u32;
+            w.play_mode = modes[rng.below(modes.len())];
+            w.referee.holder = (rng.below(3) == 0).then_some(0);
+            w.score = [rng.below(5) as u32, rng.below(5) as u32];
+            w.ball.pos = Vec2::new(value(&mut rng, -55.0, 55.0), value(&mut rng, -36.0, 36.0));
+            w.ball.vel = Vec2::new(value(&mut rng, -3.0, 3.0), value(&mut rng, -3.0, 3.0));
+            for (p, s) in w.players.iter_mut().zip(slots.iter_mut()) {
+                p.enabled = rng.below(10) != 0;
+                p.pos = Vec2::new(value(&mut rng, -55.0, 55.0), value(&mut rng, -36.0, 36.0));
+                p.vel = Vec2::new(value(&mut rng, -1.2, 1.2), value(&mut rng, -1.2, 1.2));
+                p.body = value(&mut rng, -PI, PI);
+                p.neck = value(&mut rng, -PI / 2.0, PI / 2.0);
+                p.stamina = value(&mut rng, 0.0, 8000.0);
+                p.effort = value(&mut rng, 0.6, 1.0);
+                p.recovery = value(&mut rng, 0.5, 1.0);
+                p.capacity = value(&mut rng, 0.0, 130600.0);
+                p.player_type = rng.below(18);
+                p.tackle_cycles = if rng.below(8) == 0 { 1 + rng.below(9) as u32 } else { 0 };
+                p.foul_cycles = if rng.below(8) == 0 { 1 + rng.below(4) as u32 } else { 0 };
+                p.yellow_card = rng.below(6) == 0;
+                p.red_card = rng.below(20) == 0;
+                p.view_quality = if rng.below(4) == 0 { ViewQuality::Low } else { ViewQuality::High };
+                p.counters.kick = rng.below(300) as u32;
+                p.counters.dash = rng.below(3000) as u32;
+                p.counters.change_focus = rng.below(50) as u32;
+                p.counters.pointto = rng.below(9) as u32;
+                s.kick_marker = rng.below(6) == 0;
+                s.arm.target = (rng.below(4) == 0).then(|| Vec2::new(value(&mut rng, -60.0, 60.0), value(&mut rng, -40.0, 40.0)));
+                s.arm.expires = rng.below(21) as u32;
+                s.arm.movable = rng.below(6) as u32;
+                s.focus = (value(&mut rng, 0.0, 40.0), value(&mut rng, -90.0, 90.0));
+                s.version = [13, 17, 18, 19][rng.below(4)];
+                s.view = [ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide][rng.below(3)];
+            }
+            for generation in [false, true] {
+                fullstate_players(&mut players, &w, &slots, generation);
+                for me in (0..22).filter(|&i| (slots[i].version >= 18) == generation) {
+                    fullstate_with(&mut out, &w, &slots, me, &players);
+                    assert_eq!(String::from_utf8(out.clone()).unwrap(), fullstate_reference(&w, &slots, me), "round {round}, receiver {me}");
+                }
+            }
+        }
     }
 }
