@@ -296,19 +296,27 @@ pub struct FullstateHead {
 impl FullstateHead {
     /// Reads the head of a fullstate datagram without parsing the rest.
     pub fn read(bytes: &[u8]) -> Result<Self, MessageError> {
-        let text = super::sexp::datagram_text(bytes);
-        let rest = text.strip_prefix(b"(fullstate ").ok_or_else(|| bad("`(fullstate T`"))?;
-        let ascii = |b: &[u8]| std::str::from_utf8(b).ok().map(str::to_owned);
-        let end = rest.iter().position(|&c| c == b' ').ok_or_else(|| bad("the cycle"))?;
-        let time = ascii(&rest[..end]).and_then(|t| t.parse::<u32>().ok()).ok_or_else(|| bad("the cycle"))?;
+        // Only the head is looked at (a team reads eleven fullstates a
+        // cycle); the text ends at the first NUL, so one inside the head cuts it.
+        let rest = bytes.strip_prefix(b"(fullstate ").ok_or_else(|| bad("`(fullstate T`"))?;
+        let number = |w: &[u8]| -> Option<u32> {
+            if w.is_empty() || w.len() > 9 || !w.iter().all(u8::is_ascii_digit) {
+                return None;
+            }
+            Some(w.iter().fold(0, |v, &c| v * 10 + u32::from(c - b'0')))
+        };
+        let end = rest.iter().position(|&c| c == b' ' || c == 0).filter(|&e| rest[e] == b' ').ok_or_else(|| bad("the cycle"))?;
+        let time = number(&rest[..end]).ok_or_else(|| bad("the cycle"))?;
         let at = rest.windows(7).position(|w| w == b"(count ").ok_or_else(|| bad("`(count ...)`"))?;
         let body = &rest[at + 7..];
         let close = body.iter().position(|&c| c == b')').ok_or_else(|| bad("`)` closing `(count ...)`"))?;
-        let words = ascii(&body[..close]).ok_or_else(|| bad("counters"))?;
+        if rest[..at + 7 + close].contains(&0) {
+            return Err(bad("`(count ...)`"));
+        }
         let mut count = [0u32; 9];
         let mut n = 0;
-        for (c, w) in count.iter_mut().zip(words.split_ascii_whitespace()) {
-            *c = w.parse().map_err(|_| bad("counters"))?;
+        for (c, w) in count.iter_mut().zip(body[..close].split(|b| b.is_ascii_whitespace()).filter(|w| !w.is_empty())) {
+            *c = number(w).ok_or_else(|| bad("counters"))?;
             n += 1;
         }
         if n == 0 {
@@ -326,7 +334,16 @@ mod head_tests {
     fn the_head_agrees_with_the_whole_message() {
         let msg = b"(fullstate 2 (pmode kick_off_l) (vmode high normal) (count 3 0 7 0 1 0 0 0 4) (arm (movable 2) (expires 17) (target 5 0) (count 1)) (score 0 0) ((b) 0 0 0 0))\0";
         assert_eq!(FullstateHead::read(msg).unwrap(), FullstateHead { time: 2, count: [3, 0, 7, 0, 1, 0, 0, 0, 4] });
-        for broken in [&b"(fullstate x (count 1))"[..], b"(fullstate 2 (pmode play_on))", b"(fullstate 2 (count a b))", b"(fullstate 2 (count 1 2", b"(see 2)"] {
+        for broken in [
+            &b"(fullstate x (count 1))"[..],
+            b"(fullstate 2 (pmode play_on))",
+            b"(fullstate 2 (count a b))",
+            b"(fullstate 2 (count 1 2",
+            b"(see 2)",
+            b"(fullstate 2 (pmode play_on)\0 (count 1 2))",
+            b"(fullstate 2\0 (count 1 2))",
+            b"(fullstate 2 (count 1 -2))",
+        ] {
             assert!(FullstateHead::read(broken).is_err(), "{}", String::from_utf8_lossy(broken));
         }
     }

@@ -3,7 +3,7 @@
 //! buffer.
 
 use super::player::Slot;
-use goalmine_core::params::push_float;
+use goalmine_core::params::{push_float, push_int};
 use goalmine_core::{math, normalize_angle, state, PlayMode, Side, ViewQuality};
 use goalmine_engine::World;
 use std::io::Write;
@@ -49,13 +49,27 @@ fn arm_target(world: &World, slot: &Slot) -> (f64, i64) {
     }
 }
 
+/// Appends `label` and the integer `v`, without the formatting machinery
+/// (the sensors print some 40 integers per player and cycle).
+fn tag(out: &mut Vec<u8>, label: &str, v: impl Into<i64>) {
+    out.extend_from_slice(label.as_bytes());
+    push_int(out, v.into());
+}
+
+fn text(out: &mut Vec<u8>, parts: &[&str]) {
+    for p in parts {
+        out.extend_from_slice(p.as_bytes());
+    }
+}
+
 /// `(sense_body T ...)` for `slot`'s player.
 pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
     let v = slot.version;
     let p = &world.players[slot.id.index()];
     let c = &p.counters;
     out.clear();
-    let _ = write!(out, "(sense_body {} (view_mode {} {}) (stamina ", world.time, quality_name(p.view_quality), slot.view.name());
+    tag(out, "(sense_body ", world.time);
+    text(out, &[" (view_mode ", quality_name(p.view_quality), " ", slot.view.name(), ") (stamina "]);
     push_float(out, p.stamina);
     out.push(b' ');
     push_float(out, p.effort);
@@ -67,36 +81,53 @@ pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
     push_float(out, quantize(p.vel.norm(), 0.01));
     if v >= 6 {
         let dir = normalize_angle(math::atan2(p.vel.y, p.vel.x) - p.body - p.neck);
-        let _ = write!(out, " {}", trunc_deg(dir));
+        tag(out, " ", trunc_deg(dir));
     }
     out.push(b')');
     if v >= 5 {
-        let _ = write!(out, " (head_angle {})", trunc_deg(p.neck));
+        tag(out, " (head_angle ", trunc_deg(p.neck));
+        out.push(b')');
     }
-    let _ = write!(out, " (kick {}) (dash {}) (turn {}) (say {})", c.kick, c.dash, c.turn, c.say);
+    tag(out, " (kick ", c.kick);
+    tag(out, ") (dash ", c.dash);
+    tag(out, ") (turn ", c.turn);
+    tag(out, ") (say ", c.say);
+    out.push(b')');
     if v >= 5 {
-        let _ = write!(out, " (turn_neck {})", c.turn_neck);
+        tag(out, " (turn_neck ", c.turn_neck);
+        out.push(b')');
     }
     if v >= 7 {
-        let _ = write!(out, " (catch {}) (move {}) (change_view {})", c.catch, c.moves, c.change_view);
+        tag(out, " (catch ", c.catch);
+        tag(out, ") (move ", c.moves);
+        tag(out, ") (change_view ", c.change_view);
+        out.push(b')');
     }
     if v >= 18 {
-        let _ = write!(out, " (change_focus {})", c.change_focus);
+        tag(out, " (change_focus ", c.change_focus);
+        out.push(b')');
     }
     if v >= 8 {
         let (dist, dir) = arm_target(world, slot);
-        let _ = write!(out, " (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+        tag(out, " (arm (movable ", slot.arm.movable);
+        tag(out, ") (expires ", slot.arm.expires);
+        out.extend_from_slice(b") (target ");
         push_float(out, dist);
-        let _ = write!(out, " {}) (count {}))", dir, c.pointto);
+        tag(out, " ", dir);
+        tag(out, ") (count ", c.pointto);
+        out.extend_from_slice(b"))");
         match slot.attention {
             Some(t) => {
                 let _ = write!(out, " (focus (target {} {}) (count {}))", t.side.letter(), t.unum, c.attentionto);
             }
             None => {
-                let _ = write!(out, " (focus (target none) (count {}))", c.attentionto);
+                tag(out, " (focus (target none) (count ", c.attentionto);
+                out.extend_from_slice(b"))");
             }
         }
-        let _ = write!(out, " (tackle (expires {}) (count {}))", p.tackle_cycles, c.tackle);
+        tag(out, " (tackle (expires ", p.tackle_cycles);
+        tag(out, ") (count ", c.tackle);
+        out.extend_from_slice(b"))");
     }
     if v >= 12 {
         out.extend_from_slice(b" (collision");
@@ -112,7 +143,8 @@ pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
         out.push(b')');
     }
     if v >= 14 {
-        let _ = write!(out, " (foul (charged {}) (card {}))", p.foul_cycles, card_name(p));
+        tag(out, " (foul (charged ", p.foul_cycles);
+        text(out, &[") (card ", card_name(p), "))"]);
     }
     if v >= 18 {
         out.extend_from_slice(b" (focus_point ");
@@ -157,24 +189,13 @@ pub fn fullstate_with(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usiz
     let p = &world.players[me];
     let c = &p.counters;
     out.clear();
-    let _ = write!(
-        out,
-        "(fullstate {} (pmode {}) (vmode {} {}) (count {} {} {} {} {} {} {} {}",
-        world.time,
-        fullstate_mode(world),
-        quality_name(p.view_quality),
-        slot.view.name(),
-        c.kick,
-        c.dash,
-        c.turn,
-        c.catch,
-        c.moves,
-        c.turn_neck,
-        c.change_view,
-        c.say
-    );
+    tag(out, "(fullstate ", world.time);
+    text(out, &[" (pmode ", fullstate_mode(world), ") (vmode ", quality_name(p.view_quality), " ", slot.view.name(), ") (count"]);
+    for n in [c.kick, c.dash, c.turn, c.catch, c.moves, c.turn_neck, c.change_view, c.say] {
+        tag(out, " ", n);
+    }
     if v >= 18 {
-        let _ = write!(out, " {}", c.change_focus);
+        tag(out, " ", c.change_focus);
     }
     let target = match slot.arm.target {
         Some(t) if slot.arm.expires > 0 => {
@@ -183,11 +204,17 @@ pub fn fullstate_with(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usiz
         }
         _ => (0.0, 0.0),
     };
-    let _ = write!(out, ") (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+    tag(out, ") (arm (movable ", slot.arm.movable);
+    tag(out, ") (expires ", slot.arm.expires);
+    out.extend_from_slice(b") (target ");
     push_float(out, target.0);
-    let _ = write!(out, " {}) (count {}))", target.1, c.pointto);
+    // Whole degrees as a float: `-0` stays `-0`.
+    let _ = write!(out, " {}", target.1);
+    tag(out, ") (count ", c.pointto);
     let (us, them) = (slot.id.side.index(), slot.id.side.opponent().index());
-    let _ = write!(out, " (score {} {})", world.score[us], world.score[them]);
+    tag(out, ")) (score ", world.score[us]);
+    tag(out, " ", world.score[them]);
+    out.push(b')');
     out.extend_from_slice(players);
     out.push(b')');
 }
@@ -396,7 +423,7 @@ mod tests {
         // Values where printing is delicate: halves at the 6th digit, the
         // carry into 1e+06, the ends of fixed notation, signed zeros.
         let special = [0.0, -0.0, 0.5, 123456.5, 999999.7, 1e-4, 9.99999e-5, 1e-7, -2.5e-7, 99.99996, 0.1, 130600.0, 1e6, 52.5];
-        let mut value = |rng: &mut Rng, lo: f64, hi: f64| {
+        let value = |rng: &mut Rng, lo: f64, hi: f64| {
             if rng.below(12) == 0 {
                 special[rng.below(special.len())] * if rng.below(2) == 0 { 1.0 } else { -1.0 }
             } else {

@@ -290,7 +290,8 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
         high: p.view_quality == ViewQuality::High,
     };
     out.clear();
-    let _ = write!(out, "(see {}", world.time);
+    out.extend_from_slice(b"(see");
+    push_int(out, i64::from(world.time));
     for m in marks {
         if eye.surely_unseen(m.pos, sp.visible_distance) {
             continue;
@@ -369,11 +370,17 @@ pub fn see(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usize, marks: &
         let team = &world.team_names[q.id.side.index()];
         match (team_known, unum_known) {
             (false, _) => out.extend_from_slice(b" ((p)"),
-            (true, false) => {
-                let _ = write!(out, " ((p \"{team}\")");
-            }
-            (true, true) => {
-                let _ = write!(out, " ((p \"{team}\" {}{})", q.id.unum, if q.goalie { " goalie" } else { "" });
+            (true, known) => {
+                out.extend_from_slice(b" ((p \"");
+                out.extend_from_slice(team.as_bytes());
+                out.push(b'"');
+                if known {
+                    push_int(out, i64::from(q.id.unum));
+                    if q.goalie {
+                        out.extend_from_slice(b" goalie");
+                    }
+                }
+                out.push(b')');
             }
         }
         if !eye.high {
