@@ -155,6 +155,8 @@ def serve(
     kick_off_wait: int | None = None,
     coach_mode: bool = False,
     players: int = 22,
+    extra_halves: int = 2,
+    penalty_shoot_outs: bool = True,
     on_ready: Callable[[int, int, int], None] | None = None,
 ) -> _ServeReportDict: ...
 def play_tournament(

@@ -94,12 +94,13 @@ def team_command(preset: str, policy: str | None = None) -> str:
 
 def serve_command(profile: str = "v19", half_time: bool = False, fullstate: tuple[bool, bool] = (True, True)) -> str:
     """``goalmine serve`` in synch and auto mode, logs into the match directory, the world seeded and the kick-off
-    timed as in the in-process match of the same seed; fullstate only to the sides that play from it (goalmine's
-    team), so that another team plays on what it sees."""
+    timed as in the in-process match of the same seed, and over after normal time as the in-process match (no extra
+    time or penalties, as the rcssserver command gets ``server::nr_extra_halfs=0 server::penalty_shoot_outs=false``);
+    fullstate only to the sides that play from it (goalmine's team), so that another team plays on what it sees."""
     flags = "".join(f" --fullstate-{s}" for s, on in zip("lr", fullstate) if on)
     cmd = (f"{goalmine_command()} serve --port {{port}} --coach-port {{coach_port}} --olcoach-port {{olcoach_port}} "
            f"--synch --auto --kick-off-wait {{kick_off_wait}}{flags} --seed {{world_seed}} "
-           f"--log {{log_dir}} --profile {shlex.quote(profile)}")
+           f"--log {{log_dir}} --profile {shlex.quote(profile)} --extra-halves 0 --no-penalty-shoot-outs")
     return cmd + (" --half-time {half_time}" if half_time else "")
 
 

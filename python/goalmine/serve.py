@@ -63,6 +63,8 @@ def serve(
     kick_off_wait: int | None = None,
     coach_mode: bool = False,
     players: int = 22,
+    extra_halves: int = 2,
+    penalty_shoot_outs: bool = True,
     on_ready: Callable[[int, int, int], None] | None = None,
 ) -> ServeReport:
     """Serves one match and returns how it ended.
@@ -80,10 +82,14 @@ def serve(
     kick_off_wait : cycles before an automatic kick-off (default 100).
     coach_mode : let the trainer connect on ``coach_port``.
     players : auto mode kicks off when this many players are in (rcssserver: 22).
+    extra_halves, penalty_shoot_outs : a match level after normal time goes to this many extra halves,
+        then (still level) to a penalty shoot-out; rcssserver's defaults (``nr_extra_halfs`` 2,
+        ``penalty_shoot_outs`` 1).
     on_ready : called with the three ports once they are bound.
     """
     d = _core.serve(host, port, coach_port, olcoach_port, synch, profile, fullstate_l, fullstate_r, seed,
-                    None if log_dir is None else str(log_dir), auto, half_time, kick_off_wait, coach_mode, players, on_ready)
+                    None if log_dir is None else str(log_dir), auto, half_time, kick_off_wait, coach_mode, players,
+                    extra_halves, penalty_shoot_outs, on_ready)
     log = d["log"]
     return ServeReport(teams=d["teams"], score=d["score"], cycles=d["cycles"], steps=d["steps"],
                        finished=d["finished"], missed_cycles=d["missed_cycles"], datagrams=d["datagrams"],

@@ -34,6 +34,8 @@ fn served(cycles: u32) -> goalmine_net::server::ServeReport {
         kick_off_wait: Some(1),
         half_time: Some(i64::from(cycles) / 20),
         fullstate: [true, true],
+        // Over after normal time, whatever the score.
+        profile: Profile::v19(),
         ..ServeConfig::loopback()
     };
     let server = Server::bind(config).unwrap();

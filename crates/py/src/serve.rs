@@ -16,7 +16,7 @@ use std::time::{Duration, Instant};
 #[pyo3(signature = (
     host = "0.0.0.0", port = 6000, coach_port = 6001, olcoach_port = 6002, synch = false, profile = "v19",
     fullstate_l = false, fullstate_r = false, seed = 1, log_dir = None, auto = false, half_time = None,
-    kick_off_wait = None, coach_mode = false, players = 22, on_ready = None
+    kick_off_wait = None, coach_mode = false, players = 22, extra_halves = 2, penalty_shoot_outs = true, on_ready = None
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn serve<'py>(
@@ -36,6 +36,8 @@ pub fn serve<'py>(
     kick_off_wait: Option<u32>,
     coach_mode: bool,
     players: usize,
+    extra_halves: u32,
+    penalty_shoot_outs: bool,
     on_ready: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let host = host.parse().map_err(|_| Error::Choice { arg: "host", found: host.to_string(), expected: &["an IP address"] })?;
@@ -45,7 +47,8 @@ pub fn serve<'py>(
         coach_port,
         olcoach_port,
         synch,
-        profile: crate::conversion::profile(profile)?,
+        // rcssserver's nr_extra_halfs / penalty_shoot_outs (2 and on by default, as there).
+        profile: crate::conversion::profile(profile)?.with_extra_time(i64::from(extra_halves), penalty_shoot_outs),
         fullstate: [fullstate_l, fullstate_r],
         seed,
         log_dir,

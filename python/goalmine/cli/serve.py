@@ -27,6 +27,10 @@ def serve_cmd(
     kick_off_wait: Annotated[int | None, typer.Option(min=0, help="Cycles before an automatic kick-off (default 100).")] = None,
     coach: Annotated[bool, typer.Option(help="Trainer mode: the offline coach may connect on --coach-port.")] = False,
     players: Annotated[int, typer.Option(min=1, max=22, help="--auto kicks off when this many players are in.")] = 22,
+    extra_halves: Annotated[int, typer.Option(min=0, help="Extra halves when level after normal time "
+                                              "(rcssserver's nr_extra_halfs, 2).")] = 2,
+    penalty_shoot_outs: Annotated[bool, typer.Option(help="A penalty shoot-out when still level after extra time "
+                                                     "(rcssserver's penalty_shoot_outs, on).")] = True,
 ) -> None:
     """Serve a match as rcssserver 19 does: any rcssserver client (helios-base, agent2d, goalmine's
     team) can join on --port, rcssmonitor can watch. Ctrl-C stops it and closes the logs."""
@@ -41,7 +45,8 @@ def serve_cmd(
         report = run(lambda: serve(host=host, port=port, coach_port=coach_port, olcoach_port=olcoach_port,
                                    synch=synch, profile=profile, fullstate_l=fullstate_l, fullstate_r=fullstate_r,
                                    seed=seed, log_dir=log, auto=auto, half_time=half_time,
-                                   kick_off_wait=kick_off_wait, coach_mode=coach, players=players, on_ready=ready))
+                                   kick_off_wait=kick_off_wait, coach_mode=coach, players=players,
+                                   extra_halves=extra_halves, penalty_shoot_outs=penalty_shoot_outs, on_ready=ready))
     except KeyboardInterrupt:
         # The server has stopped and closed its logs before the interrupt reached Python.
         err.print("stopped (Ctrl-C); the logs are closed", highlight=False)

@@ -34,7 +34,9 @@ use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 use std::path::PathBuf;
 
 /// How to run the server. `Default`: rcssserver's ports on all interfaces,
-/// real time, the v19 profile, no fullstate, no logs, no auto mode.
+/// real time, the v19 profile with rcssserver's 2 extra halves and penalty
+/// shoot-out (`nr_extra_halfs` 2, `penalty_shoot_outs` 1: a level match
+/// goes on as on the real server), no fullstate, no logs, no auto mode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ServeConfig {
     /// The address the three well-known ports listen on.
@@ -82,7 +84,9 @@ impl Default for ServeConfig {
             coach_port: 6001,
             olcoach_port: 6002,
             synch: false,
-            profile: Profile::v19(),
+            // Profile::v19 turns extra time off (goalmine's own matches end
+            // after normal time); the server keeps rcssserver's defaults.
+            profile: Profile::v19().with_extra_time(2, true),
             fullstate: [false, false],
             seed: 1,
             log_dir: None,

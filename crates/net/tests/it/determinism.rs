@@ -15,6 +15,8 @@ fn play(dir: &std::path::Path) -> (Vec<u8>, Vec<u8>) {
         seed: 42,
         log_dir: Some(dir.to_path_buf()),
         log_start_unix_secs: Some(1_797_190_595),
+        // Over after normal time whatever the score.
+        profile: goalmine_core::Profile::v19(),
         ..synch_config()
     };
     let server = Running::start(config);

@@ -132,7 +132,8 @@ pub fn synch_config() -> ServeConfig {
 }
 
 /// Synch auto mode logging to a fresh temporary directory `goalmine-net-NAME-PID`
-/// (returned, to remove after reading the logs).
+/// (returned, to remove after reading the logs); over after normal time
+/// (no extra halves or penalties, whatever the score).
 pub fn logged_auto_config(name: &str, players: usize, half_time: i64, kick_off_wait: u32) -> (ServeConfig, std::path::PathBuf) {
     let dir = std::env::temp_dir().join(format!("goalmine-net-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -143,6 +144,7 @@ pub fn logged_auto_config(name: &str, players: usize, half_time: i64, kick_off_w
         half_time: Some(half_time),
         log_dir: Some(dir.clone()),
         log_start_unix_secs: Some(1_797_190_595),
+        profile: goalmine_core::Profile::v19(),
         ..synch_config()
     };
     (config, dir)

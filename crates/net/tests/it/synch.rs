@@ -89,3 +89,53 @@ fn auto_mode_plays_both_halves_writes_the_logs_and_quits() {
     assert!(rcl.entries.iter().any(|e| e.body_command().is_some_and(|(team, unum, _)| team == "Alpha" && unum == 1)));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// As rcssserver 19 by default (`nr_extra_halfs` 2, `penalty_shoot_outs` 1,
+/// which server_param reports): a match level after normal time goes to two
+/// extra halves, then to a penalty shoot-out, each announced to the players.
+/// The extra halves and the shoot-out are shortened here (extra_half_time
+/// 1 s, no sudden-death kicks, shorter waits).
+#[test]
+fn a_level_match_goes_to_extra_time_then_penalties_as_on_rcssserver() {
+    let (config, dir) = logged_auto_config("extra", 2, 1, 2);
+    let mut profile = ServeConfig::default().profile;
+    assert_eq!((profile.server.nr_extra_halfs, profile.server.penalty_shoot_outs), (2, true));
+    let sp = &mut profile.server;
+    (sp.extra_half_time, sp.pen_nr_kicks, sp.pen_max_extra_kicks, sp.pen_setup_wait) = (1, 2, 0, 5);
+    let server = Running::start(ServeConfig { profile, ..config });
+    let mut a = Client::new(server.ports.player);
+    let mut b = Client::new(server.ports.player);
+    assert_eq!(a.init("(init Alpha (version 19) (goalie))"), "(init l 1 before_kick_off)");
+    let param = a.recv();
+    assert!(param.contains("(nr_extra_halfs 2)") && param.contains("(penalty_shoot_outs 1)"), "{param}");
+    assert_eq!(b.init("(init Beta (version 19) (goalie))"), "(init r 1 before_kick_off)");
+    let mut heard = Vec::new();
+    'outer: loop {
+        for c in [&a, &b] {
+            loop {
+                match c.recv_from() {
+                    Some((m, _)) if m == "(think)" => break,
+                    Some((m, _)) if m.starts_with("(hear") && std::ptr::eq(c, &a) => heard.push(m),
+                    Some(_) => {}
+                    None => break 'outer,
+                }
+            }
+            c.send("(done)");
+        }
+    }
+    let report = server.join();
+    assert!(report.finished, "{report:?}");
+    let calls: Vec<&str> = heard.iter().filter_map(|m| m.split(" referee ").nth(1)).map(|m| m.trim_end_matches(')')).collect();
+    let at = |call: &str| heard.iter().find(|m| m.ends_with(&format!(" referee {call})"))).map(|m| m.split(' ').nth(1).unwrap().to_string());
+    // Normal time 2 x 10 cycles, extra time 2 x 10 (kick-offs alternate), then the shoot-out.
+    assert_eq!(at("time_extended").as_deref(), Some("20"), "{calls:?}");
+    assert_eq!(calls.iter().filter(|c| c.starts_with("kick_off_")).count(), 4, "{calls:?}");
+    assert!(calls.iter().any(|c| c.starts_with("penalty_onfield_")), "{calls:?}");
+    assert!(calls.iter().any(|c| c.starts_with("penalty_setup_")), "{calls:?}");
+    for side in ["l", "r"] {
+        let misses = calls.iter().filter(|c| **c == format!("penalty_miss_{side}")).count();
+        assert!(misses >= 2, "pen_nr_kicks kicks each at least, none taken: {calls:?}");
+    }
+    assert!(calls.contains(&"penalty_draw") && calls.last() == Some(&"time_over"), "{calls:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
