@@ -14,7 +14,7 @@ use super::coach::CoachConn;
 use super::monitor::MonitorConn;
 use goalmine_engine::{RefereeCall, World};
 use goalmine_log::rcl::Sender;
-use goalmine_log::{Header, LogRecorder, RecordOptions};
+use goalmine_log::{Header, LogRecorder, RecordOptions, WriteVersion};
 use crate::udp::RecvBatch;
 use std::io::Write;
 use std::net::SocketAddr;
@@ -149,6 +149,8 @@ impl Stadium {
                 };
                 let mut opts = RecordOptions::new(dir.clone());
                 opts.start_unix_secs = config.log_start_unix_secs;
+                // ULG6, as rcssserver 19 writes it: focus points and the change_focus counter.
+                opts.version = WriteVersion::V6;
                 let rec = LogRecorder::create(opts, &header).map_err(|source| ServeError::Log { dir: dir.clone(), source })?;
                 Some(rec)
             }

@@ -41,6 +41,17 @@ fn first_difference(a: &[Frame], b: &[Frame]) -> Option<usize> {
     a.iter().zip(b).position(|(x, y)| x != y).or((a.len() != b.len()).then(|| a.len().min(b.len())))
 }
 
+/// A frame as a v5 game log has it: the served log is ULG6 (as rcssserver
+/// 19's), the in-process one ULG5, without focus points and change_focus.
+fn as_v5(frames: &[Frame]) -> Vec<Frame> {
+    let mut out = frames.to_vec();
+    for p in out.iter_mut().flat_map(|f| f.players.iter_mut()) {
+        p.focus = None;
+        p.counters.change_focus = 0;
+    }
+    out
+}
+
 fn check_match(seed: u64, cycles: u32) {
     let dir = temp_dir(&format!("loopback-{seed}-{cycles}"));
     let udp = udp_match(seed, cycles, Some(&dir.join("udp")));
@@ -71,8 +82,8 @@ fn check_match(seed: u64, cycles: u32) {
     let inproc = in_process(seed, cycles, &dir.join("inproc"));
     let frames_inproc = read_rcg(&inproc.log.as_ref().unwrap().rcg).unwrap().frames;
     assert_eq!((frames.first().map(|f| f.time), frames_inproc.first().map(|f| f.time)), (Some(1), Some(1)));
-    let played = &frames[..frames_inproc.len()];
-    let same_until = first_difference(played, &frames_inproc).map(|i| frames_inproc[i].time);
+    let played = as_v5(&frames[..frames_inproc.len()]);
+    let same_until = first_difference(&played, &frames_inproc).map(|i| frames_inproc[i].time);
     eprintln!(
         "seed {seed}, {cycles} cycles: UDP {:?} shots {:?}; in-process {:?} shots {:?}; game logs equal until cycle {:?}",
         udp.server.score,

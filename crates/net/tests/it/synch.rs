@@ -81,8 +81,10 @@ fn auto_mode_plays_both_halves_writes_the_logs_and_quits() {
         assert!(heard.iter().any(|m| m == h), "{h} in {heard:?}");
     }
     let files = report.log.expect("logs");
+    assert!(std::fs::read(&files.rcg).unwrap().starts_with(b"ULG6\n"), "the game log is v6, as rcssserver 19's");
     let rcg = goalmine_log::read_rcg(&files.rcg).expect("the rcg reads back");
     assert_eq!(rcg.frames.last().map(|f| f.time), Some(40));
+    assert!(rcg.frames.iter().all(|f| f.players.iter().filter(|p| p.is_enabled()).all(|p| p.focus.is_some())), "with focus points");
     let rcl = goalmine_log::read_rcl(files.rcl.as_ref().unwrap()).expect("the rcl reads back");
     let calls: Vec<&str> = rcl.referee_calls().map(|(_, _, m)| m).collect();
     assert_eq!(calls.first(), Some(&"kick_off_l"));
