@@ -145,3 +145,20 @@ def test_only_the_plain_form_of_log_info_takes_the_fast_path() -> None:
                  ["log", "info", "--no-lenient", "a.rcg"], ["log", "info", "--", "a.rcg"], ["log", "--help"],
                  ["extract", "a.rcg"]):
         assert fast_argv(args) is None, args
+
+
+def test_help_loads_neither_markdown_nor_progress_bars() -> None:
+    """typer's rich help imports rich.markdown (markdown-it, pygments) and every command module the
+    progress display; `goalmine --help` needs neither, and they are a fifth of its start-up."""
+    for argv in (["--help"], ["log", "--help"]):
+        assert _modules_loaded_by(argv, ("markdown_it", "rich.progress")) == [], argv
+
+
+def test_the_markdown_stand_in_builds_the_real_markdown() -> None:
+    probe = ("import goalmine.cli.app, rich.markdown\n"
+             "md = rich.markdown.Markdown('# title')\n"
+             "import markdown_it, rich.markdown as real\n"
+             "assert type(md) is real.Markdown and real.__file__.endswith('markdown.py')\n"
+             "from rich.console import Console\n"
+             "c = Console(record=True, width=40)\nc.print(md)\nassert 'title' in c.export_text()\n")
+    subprocess.run([sys.executable, "-c", probe], check=True)

@@ -5,14 +5,46 @@ Every command module registers itself on these objects; :mod:`goalmine.cli` impo
 
 from __future__ import annotations
 
+import importlib
+import sys
+import types
 from collections.abc import Callable
-from typing import TypeVar
+from typing import Any, TypeVar
 
-import typer
-from rich.console import Console
 
-from goalmine import _core
-from goalmine.errors import GoalmineError
+def _defer_rich_markdown() -> None:
+    """Lets typer's rich help load without markdown-it and pygments.
+
+    ``typer.rich_utils`` imports ``rich.markdown`` at its top for typer's markdown help mode, which
+    goalmine does not use; that import (markdown_it, pygments) is about 35 ms of what ``goalmine
+    --help`` takes (BENCHMARKS.md, "Command-line start-up"). Until something builds a ``Markdown``,
+    ``rich.markdown`` is a stand-in whose ``Markdown`` loads the real module and returns the real
+    object, so nothing is lost.
+    """
+    if "rich.markdown" in sys.modules:
+        return
+    stand_in = types.ModuleType("rich.markdown", "goalmine's stand-in until a Markdown is built")
+
+    class Markdown:
+        def __new__(cls, *args: Any, **kwargs: Any) -> Any:
+            if sys.modules.get("rich.markdown") is stand_in:
+                del sys.modules["rich.markdown"]
+            return importlib.import_module("rich.markdown").Markdown(*args, **kwargs)
+
+    stand_in.Markdown = Markdown  # type: ignore[attr-defined]
+    import rich
+
+    sys.modules["rich.markdown"] = stand_in
+    rich.markdown = stand_in  # `import rich.markdown` binds the name there too
+
+
+_defer_rich_markdown()
+
+import typer  # noqa: E402
+from rich.console import Console  # noqa: E402
+
+from goalmine import _core  # noqa: E402
+from goalmine.errors import GoalmineError  # noqa: E402
 
 app = typer.Typer(help="goalmine: when and where to shoot in RoboCup Soccer 2D.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)

@@ -9,24 +9,27 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
-
-from rich.progress import (BarColumn, MofNCompleteColumn, Progress, ProgressColumn, SpinnerColumn, Task, TaskID,
-                           TextColumn, TimeElapsedColumn, TimeRemainingColumn)
-from rich.console import RenderableType
-from rich.text import Text
+from typing import TYPE_CHECKING, Any
 
 from goalmine.cli.app import err
 
+if TYPE_CHECKING:
+    from rich.progress import Progress, ProgressColumn, TaskID
 
-class _WhenSized(ProgressColumn):
-    """A column shown only for a bar of known length (a count or time left means nothing without it)."""
+# rich.progress is imported when a display opens, not when a command module registers its
+# commands: `goalmine --help` never draws a bar (BENCHMARKS.md, "Command-line start-up").
 
-    def __init__(self, column: ProgressColumn) -> None:
-        super().__init__()
-        self.column = column
 
-    def render(self, task: Task) -> RenderableType:
-        return Text("") if task.total is None else self.column.render(task)
+def _when_sized(column: ProgressColumn) -> ProgressColumn:
+    """``column``, shown only for a bar of known length (a count or time left means nothing without it)."""
+    from rich.progress import ProgressColumn, Task
+    from rich.text import Text
+
+    class WhenSized(ProgressColumn):
+        def render(self, task: Task) -> Any:
+            return Text("") if task.total is None else column.render(task)
+
+    return WhenSized()
 
 
 class Bar:
@@ -59,8 +62,11 @@ class Bars:
 @contextmanager
 def bars(*, transient: bool = False) -> Iterator[Bars]:
     """The progress display on stderr for the duration of the block; off when stderr is no terminal."""
-    with Progress(SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), _WhenSized(MofNCompleteColumn()),
-                  TimeElapsedColumn(), _WhenSized(TimeRemainingColumn()), console=err, transient=transient,
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), _when_sized(MofNCompleteColumn()),
+                  TimeElapsedColumn(), _when_sized(TimeRemainingColumn()), console=err, transient=transient,
                   disable=not err.is_terminal) as progress:
         yield Bars(progress)
 
