@@ -125,6 +125,11 @@ def test_compare_cli_on_the_shared_real_logs(tmp_path: Path) -> None:
     assert sides["real"]["log"] == real_most["log"] and sides["real"]["shots"] >= 1
     for r in sides.values():
         assert (out / r["page"]).stat().st_size > 100_000 and f"src='{r['page']}'" in page
+    # Run again into the same directory with other seeds: only this run's engine matches count.
+    again = CliRunner().invoke(app, ["compare", str(HELIOS), "--engine-teams", "mid", "--rounds", "1",
+                                     "--cycles", "400", "--seed", "9", "-o", str(out), "--json", "--no-replays"])
+    assert again.exit_code == 0, again.output
+    assert json.loads(again.stdout)["engine"]["logs"] == 2
 
 
 def test_compare_without_logs_or_an_engine_side_says_so(tmp_path: Path) -> None:

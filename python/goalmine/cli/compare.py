@@ -53,8 +53,10 @@ def compare_cmd(
                 import tempfile
 
                 log_dir = Path(tempfile.mkdtemp(prefix="goalmine-compare-"))
-            run(lambda: play.play_tournament(names, rounds, seed, n_workers, profile, log_dir, True, bar, cycles))
-            engine_paths.append(log_dir)
+            matches = run(lambda: play.play_tournament(names, rounds, seed, n_workers, profile, log_dir, True, bar,
+                                                       cycles))
+            # This run's logs only: a directory reused with -o still holds an earlier run's matches.
+            engine_paths += [Path(m.result.rcg) for m in matches if m.result.rcg is not None]
         comparing = display.add("comparing")
         result = run(lambda: compare.compare(
             real, engine_logs=engine_paths, engine_shots=engine_shots, model=model, out_dir=output,
