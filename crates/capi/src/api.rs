@@ -5,6 +5,10 @@
 //! thread's first call), so a decision allocates nothing; several threads
 //! may decide at once with their own scenes, sharing models and parameters
 //! (read-only; the refitted sigma is measured once, under a lock).
+//!
+//! Longer than the project's ~500 lines on purpose: the whole C boundary, one
+//! function per entry of `goalmine.h` in the header's order, so that every
+//! path into Rust and its panic guard can be checked in one file.
 
 use crate::error::{arg, c_str, fail, guard, guard_ptr, no_panic, Failure};
 use crate::scene::World;

@@ -10,6 +10,9 @@
 //! The paper's raw variables come first ([`PAPER_FEATURE_NAMES`], 24 of them;
 //! with the label `Results` they are the paper's 25), then the derived
 //! variables that carry soccer knowledge.
+//!
+//! Every variable is in this one file (about 500 lines) so that the table and
+//! the functions it names are read together; the tests are in `features/tests.rs`.
 
 use crate::context::{normal_cdf, ShotContext};
 use crate::scene::Scene;

@@ -1,4 +1,6 @@
 //! `ServerParams`: rcssserver's `server_param` line, with rcssserver-19 defaults.
+//!
+//! Its length is the table of every server parameter: their one home.
 
 use super::{param_table, ParamError};
 use serde::{Deserialize, Serialize};

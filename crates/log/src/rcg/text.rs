@@ -1,5 +1,8 @@
 //! Text RCG (ULG4/5/6) line parsers: a hand-rolled byte cursor, no regex and no
 //! per-token allocation on the `show` path.
+//!
+//! One parser per ULG line kind (show, msg, playmode, team, server/player
+//! params) share the cursor; with their tests they are a little over 500 lines.
 
 use super::{Header, Message, TeamRecord};
 use crate::num::{parse_f64, parse_state, parse_u32};

@@ -1,6 +1,9 @@
 //! The visual sensor `see` (rcss-protocol.md 5): what a player sees in its
 //! view cone, quantised as rcssserver 19 quantises it, with team, number and
 //! velocity dropped with distance.
+//!
+//! About 450 lines of sensor (objects, lines, quantisation) and 100 of tests
+//! against hand-computed sightings: one sensor, one file.
 
 use super::params::ObservationLengths;
 use super::player::Slot;

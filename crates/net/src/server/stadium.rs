@@ -1,6 +1,9 @@
 //! The server's state between cycles and everything that arrives: the
 //! well-known ports (inits, reconnects, monitors, coaches) and each player's
 //! own socket (commands), executed the moment they are read.
+//!
+//! Over ~500 lines because it is rcssserver's one receive loop: each kind of
+//! client message is dispatched here, next to the state it changes.
 
 use super::init::{self, InitError, PlayerPortHello};
 use super::params::{self, ObservationLengths, ProtocolParams};
