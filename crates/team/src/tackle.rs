@@ -6,9 +6,17 @@
 //! `tackle_cycles` whatever happens. A defender therefore tackles only when
 //! the ball is not kickable for it, an opponent is about to play it, and the
 //! chance of success is high.
+//!
+//! Like helios-base's basic tackle, a defender without a card fouls on purpose
+//! (`(tackle DIR on)`) outside its own penalty area, here only where a fair
+//! tackle is unlikely to win the ball: a foul succeeds more often (`foul_exponent` 10 against
+//! `tackle_exponent` 6) and freezes the fouled player, at the price of a free
+//! kick (or a card, when it charges) if the referee sees it
+//! (`foul_detect_probability`). HELIOS tackles so in 32 of the 42 tackles of
+//! the first shared rcssserver-19 log, and 13 of them were called.
 
 use crate::team::Team;
-use goalmine_core::{math, normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
+use goalmine_core::{math, normalize_angle, pitch, state, BodyCommand, PlayerId, ServerParams, Vec2};
 use goalmine_engine::Observation;
 use std::f64::consts::PI;
 
@@ -23,13 +31,15 @@ const MIN_SUCCESS_NEAR_GOAL: f64 = 0.5;
 /// The server's chance that a tackle succeeds, with the ball at `rel` in the
 /// tackler's body frame (x ahead, y to the left): 1 - ((|x|/D)^e + (|y|/W)^e),
 /// where D is `tackle_dist` ahead and `tackle_back_dist` behind. A plain
-/// tackle (not an intentional foul) uses `tackle_exponent`.
-pub(crate) fn success_probability(sp: &ServerParams, rel: Vec2) -> f64 {
+/// tackle uses e = `tackle_exponent`, an intentional foul on a player who
+/// controls the ball `foul_exponent`.
+pub(crate) fn success_probability(sp: &ServerParams, rel: Vec2, foul: bool) -> f64 {
     let reach = if rel.x > 0.0 { sp.tackle_dist } else { sp.tackle_back_dist };
     if reach <= 0.0 || sp.tackle_width <= 0.0 {
         return 0.0;
     }
-    let fail = math::powf(rel.x.abs() / reach, sp.tackle_exponent) + math::powf(rel.y.abs() / sp.tackle_width, sp.tackle_exponent);
+    let e = if foul { sp.foul_exponent } else { sp.tackle_exponent };
+    let fail = math::powf(rel.x.abs() / reach, e) + math::powf(rel.y.abs() / sp.tackle_width, e);
     (1.0 - fail).max(0.0)
 }
 
@@ -57,9 +67,17 @@ impl Team {
         let me = s.pl[k];
         // The ball where the tackle meets it: commands act before the ball moves.
         let rel = (s.ball - me.pos).rotate(-me.body);
-        let p = success_probability(sp, rel);
+        let plain = success_probability(sp, rel, false);
+        // A foul only where a free kick costs little, and not by a player the
+        // referee has booked already (a second yellow is a red).
+        let booked = obs.frame.player(PlayerId::new(obs.me.side, k as u8 + 1)).has(state::YELLOW_CARD);
+        let may_foul = obs.profile.rules.fouls && s.opp_can_kick && !booked && !pitch::in_penalty_area(s.ball, -1.0, 0.5);
+        let by_foul = if may_foul { success_probability(sp, rel, true) } else { 0.0 };
         let near_goal = s.ball.dist(Vec2::new(-pitch::HALF_LENGTH, 0.0)) < 25.0;
-        if p < if near_goal { MIN_SUCCESS_NEAR_GOAL } else { MIN_SUCCESS } {
+        let least = if near_goal { MIN_SUCCESS_NEAR_GOAL } else { MIN_SUCCESS };
+        // The foul only where a fair tackle would not do.
+        let foul = plain < least && by_foul >= least;
+        if plain < least && !foul {
             return None;
         }
         let aim = self.clear_direction();
@@ -89,7 +107,7 @@ impl Team {
                 -sp.max_tackle_power
             }
         };
-        Some(BodyCommand::Tackle { power_or_dir: arg, foul: false })
+        Some(BodyCommand::Tackle { power_or_dir: arg, foul })
     }
 }
 
@@ -102,15 +120,17 @@ mod tests {
     fn success_follows_the_server_rule() {
         let sp = Profile::v19().server;
         // Right in front at half the tackle distance: 1 - 0.5^6.
-        assert!((success_probability(&sp, Vec2::new(1.0, 0.0)) - (1.0 - 0.015625)).abs() < 1e-12);
+        assert!((success_probability(&sp, Vec2::new(1.0, 0.0), false) - (1.0 - 0.015625)).abs() < 1e-12);
         // At the edge of the tackle distance or the width: no chance.
-        assert_eq!(success_probability(&sp, Vec2::new(2.0, 0.0)), 0.0);
-        assert_eq!(success_probability(&sp, Vec2::new(0.5, 1.25)), 0.0);
+        assert_eq!(success_probability(&sp, Vec2::new(2.0, 0.0), false), 0.0);
+        assert_eq!(success_probability(&sp, Vec2::new(0.5, 1.25), false), 0.0);
         // Behind the body with tackle_back_dist 0 (v19): always fails.
-        assert_eq!(success_probability(&sp, Vec2::new(-0.1, 0.0)), 0.0);
+        assert_eq!(success_probability(&sp, Vec2::new(-0.1, 0.0), false), 0.0);
         // v11 reaches 0.5 m behind: (0.25/0.5)^6 + (0.5/1.0)^6 = 2/64.
+        // An intentional foul: the same place with foul_exponent 10, 1 - 0.5^10.
+        assert!((success_probability(&sp, Vec2::new(1.0, 0.0), true) - (1.0 - 0.5f64.powi(10))).abs() < 1e-12);
         let v11 = Profile::v11().server;
-        assert!((success_probability(&v11, Vec2::new(-0.25, 0.5)) - (1.0 - 2.0 / 64.0)).abs() < 1e-12);
+        assert!((success_probability(&v11, Vec2::new(-0.25, 0.5), false) - (1.0 - 2.0 / 64.0)).abs() < 1e-12);
     }
 
     #[test]

@@ -49,6 +49,26 @@ fn full_mid_vs_mid_matches_look_like_soccer() {
     assert!(longest < 400, "{summary}");
 }
 
+#[test]
+fn defenders_foul_on_purpose_and_the_referee_calls_about_half() {
+    // HELIOS sends 32 of its 42 tackles of a match as intentional fouls and 13 are called; ours
+    // foul only where a fair tackle is unlikely to win the ball, and the referee sees each with
+    // foul_detect_probability 0.5.
+    let (mut fouls, mut called, mut bookings) = (0, 0, 0);
+    for seed in 21..=23 {
+        let (mut l, mut r) = mid_pair(seed);
+        let (w, tally, _) = play_match(&mut l, &mut r, Profile::v19(), seed);
+        fouls += tally.foul_tackles[0] + tally.foul_tackles[1];
+        called += tally.count(|m| matches!(m, PlayMode::FoulChargeL | PlayMode::FoulChargeR)) as u32;
+        bookings += w.players.iter().filter(|p| p.yellow_card).count();
+        assert!(w.players.iter().all(|p| !p.red_card), "a booked player never fouls again");
+    }
+    assert!(fouls >= 15, "{fouls} intentional fouls in 3 matches");
+    // Every call is an intentional foul seen (a fair tackle charges too, rarely).
+    assert!(called as f64 >= 0.3 * fouls as f64 && called <= fouls, "{called} of {fouls} called");
+    assert!(bookings <= called as usize);
+}
+
 #[derive(Default)]
 struct Kicks(Vec<(u32, goalmine_core::PlayerId)>);
 impl EventSink for Kicks {

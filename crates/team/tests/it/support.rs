@@ -42,6 +42,8 @@ pub struct Tally {
     pub kicks: [u32; 2],
     /// Tackle commands that won the ball, per side.
     pub tackles: [u32; 2],
+    /// Tackle commands sent as intentional fouls (`(tackle DIR on)`), per side.
+    pub foul_tackles: [u32; 2],
     pub modes: Vec<PlayMode>,
 }
 
@@ -57,7 +59,10 @@ impl EventSink for Tally {
             Event::Goal { side } => self.goals[side.index()] += 1,
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
             Event::Kick { player, .. } => self.kicks[player.side.index()] += 1,
-            Event::Tackle { player, success: true, .. } => self.tackles[player.side.index()] += 1,
+            Event::Tackle { player, success, foul } => {
+                self.tackles[player.side.index()] += success as u32;
+                self.foul_tackles[player.side.index()] += foul as u32;
+            }
             Event::Referee(RefereeCall::PlayMode(m, _)) => self.modes.push(m),
             _ => {}
         }
