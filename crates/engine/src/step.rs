@@ -63,6 +63,7 @@ fn begin_cycle(world: &mut World) {
             keep |= state::FOUL_CHARGED;
         }
         p.state &= keep;
+        p.dashed_before = p.dashed;
         p.dashed = false;
     }
 }

@@ -56,6 +56,12 @@ pub struct Player {
     pub red_card: bool,
     /// The player dashed in the current cycle (fouls, free-kick faults).
     pub dashed: bool,
+    /// ... and in the cycle before. rcssserver's `dashed()` is
+    /// `M_dash_cycles >= 0`: a dash counts for the charge rule in its own
+    /// cycle and in the next one, so a ball carrier who kicks in the cycle
+    /// of the tackle after dashing the cycle before was dashing.
+    #[serde(default)]
+    pub dashed_before: bool,
     /// Full view width (deg) and quality, reported in frames.
     pub view_width: f64,
     pub view_quality: ViewQuality,
@@ -87,6 +93,7 @@ impl Player {
             yellow_card: false,
             red_card: false,
             dashed: false,
+            dashed_before: false,
             view_width: 120.0,
             view_quality: ViewQuality::High,
             leg: None,

@@ -19,12 +19,13 @@ pub fn opponents_controlling_ball(world: &World, i: usize) -> Vec<usize> {
         .collect()
 }
 
-/// The "charge" conditions: the victim was dashing, stands between the
-/// tackler and the ball, and faces away from the tackler.
+/// The "charge" conditions: the victim was dashing (in this cycle, or in
+/// the cycle before as rcssserver counts it), stands between the tackler
+/// and the ball, and faces away from the tackler.
 fn is_charge(world: &World, tackler: usize, victim: usize) -> bool {
     let t = &world.players[tackler];
     let v = &world.players[victim];
-    if !v.dashed {
+    if !v.dashed && !v.dashed_before {
         return false;
     }
     let to_ball = world.ball.pos - t.pos;
@@ -75,6 +76,8 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
         if p.yellow_card {
             p.red_card = true;
             p.state |= state::RED_CARD | state::DISCARD;
+            // rcssserver's Stadium::yellowCard announces the second yellow, then the red.
+            sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::YellowCard(offender)));
             sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::RedCard(offender)));
             send_off(world, tackler);
         } else {

@@ -3,7 +3,7 @@
 
 use crate::support::*;
 use goalmine_core::{BodyCommand, ClientCommand, PlayMode, Profile, Vec2};
-use goalmine_engine::{step, trainer, Event, Recorder, World};
+use goalmine_engine::{step, trainer, Event, Recorder, RefereeCall, World};
 
 fn ball_only(profile: Profile, ball: Vec2, vel: Vec2) -> World {
     // Two far-away players so that the teams exist.
@@ -348,6 +348,43 @@ fn intentional_foul_freezes_the_victim_and_gives_a_free_kick() {
     assert!(!w.player(pid(L, 7)).yellow_card);
     idle(&mut w, 31, &mut rec);
     assert_eq!(w.play_mode, PlayMode::FreeKickR);
+}
+
+/// rcssserver's `dashed()` is `M_dash_cycles >= 0`: the victim's dash of
+/// the cycle before still counts, so an intentional foul on a carrier who
+/// dashed and now stands is a charge: a yellow card; the second yellow is
+/// announced before the red (Stadium::yellowCard).
+#[test]
+fn a_dash_the_cycle_before_counts_for_the_charge_and_cards() {
+    let mut w = foul_setup();
+    let mut rec = Recorder::default();
+    step_with(&mut w, &[(pid(R, 5), BodyCommand::Dash { power: 0.0, dir: 0.0 })], &mut rec);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: true })], &mut rec);
+    assert_eq!(w.play_mode, PlayMode::FoulChargeL);
+    assert!(w.player(pid(L, 7)).yellow_card && !w.player(pid(L, 7)).red_card);
+    let cards: Vec<RefereeCall> = rec.events.iter().filter_map(|(_, _, e)| match e {
+        Event::Referee(c @ (RefereeCall::YellowCard(_) | RefereeCall::RedCard(_))) => Some(*c),
+        _ => None,
+    }).collect();
+    assert_eq!(cards, [RefereeCall::YellowCard(pid(L, 7))]);
+    // Two cycles after the dash it no longer counts.
+    let mut w = foul_setup();
+    step_with(&mut w, &[(pid(R, 5), BodyCommand::Dash { power: 0.0, dir: 0.0 })], &mut rec);
+    step_with(&mut w, &[], &mut rec);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: true })], &mut rec);
+    assert!(!w.player(pid(L, 7)).yellow_card);
+    // A second yellow: yellow_card, then red_card.
+    let mut w = foul_setup();
+    w.player_mut(pid(L, 7)).yellow_card = true;
+    let mut rec = Recorder::default();
+    step_with(&mut w, &[(pid(R, 5), BodyCommand::Dash { power: 0.0, dir: 0.0 })], &mut rec);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul: true })], &mut rec);
+    let cards: Vec<RefereeCall> = rec.events.iter().filter_map(|(_, _, e)| match e {
+        Event::Referee(c @ (RefereeCall::YellowCard(_) | RefereeCall::RedCard(_))) => Some(*c),
+        _ => None,
+    }).collect();
+    assert_eq!(cards, [RefereeCall::YellowCard(pid(L, 7)), RefereeCall::RedCard(pid(L, 7))]);
+    assert!(w.player(pid(L, 7)).red_card && !w.player(pid(L, 7)).enabled);
 }
 
 #[test]
