@@ -71,6 +71,13 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
     }
     let offender = world.players[tackler].id;
     let side = offender.side;
+    let at = world.ball.pos;
+    let in_own_area = pitch::in_penalty_area(at, -side.sign(), 0.0);
+    let next = if in_own_area { PlayMode::indirect_free_kick(side.opponent()) } else { PlayMode::free_kick(side.opponent()) };
+    // The foul first, then the card (FoulRef::callYellowCard: callFoul,
+    // then Stadium::yellowCard; the real rcl has `foul_charge_r`, then
+    // `yellow_card_r_6`, in the same cycle).
+    super::apply_call(world, Call::at(PlayMode::foul_charge(side), at).then(next, Some(at)), sink);
     if intentional && dangerous {
         let p = &mut world.players[tackler];
         if p.yellow_card {
@@ -86,10 +93,6 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
             sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::YellowCard(offender)));
         }
     }
-    let at = world.ball.pos;
-    let in_own_area = pitch::in_penalty_area(at, -side.sign(), 0.0);
-    let next = if in_own_area { PlayMode::indirect_free_kick(side.opponent()) } else { PlayMode::free_kick(side.opponent()) };
-    super::apply_call(world, Call::at(PlayMode::foul_charge(side), at).then(next, Some(at)), sink);
 }
 
 /// A red card removes the player from the match.

@@ -367,6 +367,12 @@ fn a_dash_the_cycle_before_counts_for_the_charge_and_cards() {
         _ => None,
     }).collect();
     assert_eq!(cards, [RefereeCall::YellowCard(pid(L, 7))]);
+    // The foul is called first, then the card, as the real rcl has them.
+    let calls: Vec<String> = rec.events.iter().filter_map(|(_, _, e)| match e {
+        Event::Referee(c) => Some(c.to_string()),
+        _ => None,
+    }).collect();
+    assert_eq!(calls, ["foul_charge_l", "yellow_card_l_7"]);
     // Two cycles after the dash it no longer counts.
     let mut w = foul_setup();
     step_with(&mut w, &[(pid(R, 5), BodyCommand::Dash { power: 0.0, dir: 0.0 })], &mut rec);

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x6679_a396_3b49_03a5, 0x08c7_0020_2838_f4c7, 0xfbaa_b4a8_181e_9f5b);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x6679_a396_3b49_03a5, 0x08c7_0020_2838_f4c7, 0xf737_a8ef_5e70_4599);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
