@@ -10,7 +10,7 @@
 use crate::field::PassRules;
 use crate::reach::{Mover, ReachModel, MAX_CYCLES};
 use crate::team::Team;
-use goalmine_core::{normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
+use goalmine_core::{math, normalize_angle, pitch, BodyCommand, ServerParams, Vec2};
 use goalmine_engine::Observation;
 
 const OWN_GOAL: Vec2 = Vec2::new(-pitch::HALF_LENGTH, 0.0);
@@ -98,98 +98,100 @@ impl Team {
         let loose = !self.sit.opp_can_kick && self.sit.goalie_t < self.sit.opp_t;
         if shot || self.sit.goalie_t <= self.sit.our_t || loose {
             let radius = if may_catch { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
-            if let Some(point) = self.goalie_meeting_point(k, radius, shot) {
+            if let Some((point, cycles)) = self.goalie_meeting_point(k, radius, shot) {
                 let power = self.dash_power(obs, k, 100.0 * (0.6 + 0.4 * skill), true);
-                return self.goalie_run(obs, k, point, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
+                return self.goalie_run(obs, k, point, cycles, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
             }
         }
         self.goalie_position(obs, k)
     }
 
     /// The earliest point of the seen ball path inside the penalty area
-    /// that the goalie has within `radius` in time (turns and angled dashes
-    /// counted as the reach bound counts them).
+    /// that the goalie has inside its catch region in time (turns, angled
+    /// dashes and the catch directions counted as the reach bound counts
+    /// them), and the cycles it has to get there.
     /// Against a shot it prefers the first point it reaches with a cycle to
     /// spare (the model is exact only for a perfect run), if there is one,
     /// and keeps the point it chose while the new path still passes it in
     /// time: a run re-planned every cycle turns after every small shift.
-    fn goalie_meeting_point(&mut self, k: usize, radius: f64, shot: bool) -> Option<Vec2> {
+    fn goalie_meeting_point(&mut self, k: usize, radius: f64, shot: bool) -> Option<(Vec2, usize)> {
         let model = self.model.as_ref()?;
         let m = self.sit.pl[k].mover();
         let from = model.inertia_point(&m);
         let path = &self.sit.path[..self.sit.path_len];
         let cycle = self.mem.cycle;
         if let Some((kept, at)) = self.mem.goalie_target.filter(|_| shot) {
-            let held = cycle <= at + 1
-                && path.iter().enumerate().skip(1).take(MAX_CYCLES).any(|(t, &b)| b.dist(kept) <= radius * 0.5 && model.can_reach_omni(&m, from, kept, radius * 0.5, t));
-            if held {
+            let held = (cycle <= at + 1).then(|| path.iter().enumerate().skip(1).take(MAX_CYCLES).find(|&(t, &b)| b.dist(kept) <= radius * 0.5 && model.plan_catch(&m, from, kept, radius * 0.5).is_some_and(|p| p.cycles as usize <= t))).flatten();
+            if let Some((t, _)) = held {
                 self.mem.goalie_target = Some((kept, cycle));
-                return Some(kept);
+                return Some((kept, t));
             }
         }
         // Against a shot: of the points it reaches in time, one with cycles
         // to spare (up to two) first, then one it runs at without a turn,
         // then the nearest (step into the path and wait rather than chase
         // ever earlier points out of the goal).
-        let mut best: Option<(i32, f64, Vec2)> = None;
+        let mut best: Option<(i32, f64, Vec2, usize)> = None;
         let me = self.sit.pl[k];
         for (t, &b) in path.iter().enumerate().skip(1).take(MAX_CYCLES) {
             if !pitch::in_penalty_area(b, -1.0, -0.5) {
                 continue;
             }
-            let Some(plan) = model.plan_run(&m, from, b, radius).filter(|p| p.cycles as usize <= t) else { continue };
+            let Some(plan) = model.plan_catch(&m, from, b, radius).filter(|p| p.cycles as usize <= t) else { continue };
             if !shot {
                 self.mem.goalie_target = None;
-                return Some(b);
+                return Some((b, t));
             }
             let spare = (t - plan.cycles as usize).min(2) as i32;
             let score = 2 * spare + (plan.turns == 0) as i32;
             let dist = me.pos.dist(b);
-            if best.is_none_or(|(s, d, _)| score > s || (score == s && dist < d)) {
-                best = Some((score, dist, b));
+            if best.is_none_or(|(s, d, _, _)| score > s || (score == s && dist < d)) {
+                best = Some((score, dist, b, t));
             }
         }
-        if let Some((_, _, b)) = best {
+        if let Some((_, _, b, t)) = best {
             self.mem.goalie_target = Some((b, cycle));
-            return Some(b);
+            return Some((b, t));
         }
         self.mem.goalie_target = None;
         // Not in time anywhere: throw itself at the point where the ball crosses the line.
-        path.iter().copied().find(|b| b.x < -pitch::HALF_LENGTH + 1.0)
+        path.iter().enumerate().find(|(_, b)| b.x < -pitch::HALF_LENGTH + 1.0).map(|(t, &b)| (b, t))
     }
 
-    /// One step of a run to have `point` within `radius`, as the reach
-    /// model's fastest plan runs it: a dash at the point's angle (v19's
-    /// angled dash, the body kept where it is) when no turn pays, else a
-    /// turn towards it. None when the point is within half the radius
-    /// already, or a dash would carry it past a point it has in reach.
-    fn goalie_run(&self, obs: &Observation<'_>, k: usize, point: Vec2, power: f64, radius: f64) -> Option<BodyCommand> {
+    /// One step of a run to have `point` inside the catch region in
+    /// `cycles` cycles, as the reach model's fastest plan runs it (the ball
+    /// well inside, at half the radius, when that is in time): a dash at the
+    /// plan's end point (v19's angled dash, the body kept where it is) when
+    /// no turn pays, else a turn to the plan's body direction. None when the
+    /// ball will be inside the region already.
+    fn goalie_run(&self, obs: &Observation<'_>, k: usize, point: Vec2, cycles: usize, power: f64, radius: f64) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
         let model = self.model.as_ref()?;
         let m = me.mover();
-        let to = point - (me.pos + me.vel);
-        let dist = to.norm();
-        if dist <= radius * 0.5 {
+        let from = model.inertia_point(&m);
+        let deep = model.plan_catch(&m, from, point, radius * 0.5).filter(|p| p.cycles as usize <= cycles);
+        let plan = deep.or_else(|| model.plan_catch(&m, from, point, radius))?;
+        if plan.cycles == 0 {
             return None;
         }
-        let plan = model.plan_run(&m, model.inertia_point(&m), point, radius * 0.5)?;
+        let pt = self.ptype(obs, k);
         if plan.turns > 0 {
-            let pt = self.ptype(obs, k);
-            let diff = normalize_angle(to.angle() - me.body);
+            let diff = normalize_angle(plan.body - me.body);
             let moment = (diff.to_degrees() * (1.0 + pt.inertia_moment * me.vel.norm())).clamp(-180.0, 180.0);
             return Some(BodyCommand::Turn { moment });
         }
-        // The dash straight at the point (the plan's direction allows for
-        // the radius; a run this short aims at the point itself).
-        let dir = if obs.profile.rules.dash_with_direction { normalize_angle(to.angle() - me.body) } else { 0.0 };
-        let pt = self.ptype(obs, k);
-        let sp = &obs.profile.server;
-        let rate = model.motion(me.player_type).dash_rate(dir).max(1e-3);
-        let accel = (power * rate * pt.dash_power_rate * me.effort).min(sp.player_accel_max);
-        let dashed = me.pos + me.vel + Vec2::polar(accel, me.body + dir);
-        if dashed.dist(point) >= dist && dist <= radius {
+        let to = plan.end - (me.pos + me.vel);
+        if to.norm() < 0.05 {
             return None;
         }
+        let dir = if obs.profile.rules.dash_with_direction { normalize_angle(to.angle() - me.body) } else { 0.0 };
+        let sp = &obs.profile.server;
+        let rate = model.motion(me.player_type).dash_rate(dir).max(1e-3);
+        // Full power, unless one dash lands on the end point of a run that
+        // has the ball well inside (on the rim, the ball's noise decides:
+        // better pass the end point, nearer the path).
+        let per_power = rate * pt.dash_power_rate * me.effort;
+        let power = if deep.is_some() { power.min(to.norm() / per_power.max(1e-9)).max(1.0) } else { power };
         let step = sp.dash_angle_step.max(1e-3);
         Some(BodyCommand::Dash { power, dir: (dir.to_degrees() / step).round() * step })
     }
@@ -340,23 +342,46 @@ impl Team {
     }
 }
 
-/// The catch direction (deg, relative to the body) aimed at the ball, and
-/// its chance of success (rcss-physics: sure within the short length,
-/// falling linearly to 0 at the stretched length). None when the ball is
-/// beyond the stretched length or outside the catch angles. (Turning the
-/// rectangle to put the ball at its side reaches ~0.1 m farther, but
-/// measured unequal between the two goals in the benchmark and in matches.)
+/// A catch direction (deg, relative to the body) and its chance of success
+/// (rcss-physics 7: sure within the short length, falling linearly to 0 at
+/// the stretched length). The direction is the ball's, turned just enough
+/// to bring the ball within the short length (the rectangle's far corner
+/// reaches sqrt(L^2 + W^2/4)) or within the catch angles (a ball up to W/2
+/// behind the body's centre is caught with the rectangle turned to the
+/// side), keeping the ball `EDGE` m off the rectangle's edges. None when no
+/// catch direction covers the ball.
 fn best_catch(sp: &ServerParams, stretch: f64, me: Vec2, body: f64, ball: Vec2) -> Option<(f64, f64)> {
+    const EDGE: f64 = 1e-4;
     let to = ball - me;
     let r = to.norm();
     let l_max = sp.catchable_area_l * stretch;
-    let l_min = sp.catchable_area_l * (2.0 - stretch);
-    let dir = normalize_angle(to.angle() - body).to_degrees();
-    if r > l_max || dir < sp.min_catch_angle || dir > sp.max_catch_angle {
+    let l_min = (sp.catchable_area_l * (2.0 - stretch)).min(l_max);
+    let half_w = sp.catchable_area_w / 2.0 - EDGE;
+    if r < EDGE {
+        return Some((0.0, sp.catch_probability));
+    }
+    let theta = normalize_angle(to.angle() - body).to_degrees();
+    // The turn of the rectangle off the ball: at most what keeps it within
+    // the width, at least what the catch angles demand.
+    let most = if r <= half_w { math::acos(EDGE / r.max(EDGE)).to_degrees() } else { math::asin(half_w / r).to_degrees() };
+    let (lo, hi) = (sp.min_catch_angle, sp.max_catch_angle);
+    let least = if theta > hi { theta - hi } else if theta < lo { lo - theta } else { 0.0 };
+    let want = if r > l_min - EDGE { math::acos(((l_min - EDGE).max(0.0) / r).min(1.0)).to_degrees() } else { 0.0 };
+    let off = want.clamp(least, most.max(least));
+    if off > most + 1e-9 {
         return None;
     }
-    let chance = if r <= l_min || l_max <= l_min { sp.catch_probability } else { sp.catch_probability * (l_max - r) / (l_max - l_min) };
-    Some((dir, chance))
+    // Turned towards the body axis (a turn away could leave the catch angles).
+    let dir = if theta >= 0.0 { theta - off } else { theta + off };
+    if dir < lo - 1e-9 || dir > hi + 1e-9 {
+        return None;
+    }
+    let x = r * math::cos(off.to_radians());
+    if x > l_max {
+        return None;
+    }
+    let chance = if x <= l_min || l_max <= l_min { sp.catch_probability } else { sp.catch_probability * (l_max - x) / (l_max - l_min) };
+    Some((dir.clamp(lo, hi), chance))
 }
 
 /// Slack (cycles) of a goalie moving as `m` against the ball path `path`
@@ -369,7 +394,7 @@ fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64) -> i32 
         if b.x <= -pitch::HALF_LENGTH {
             break;
         }
-        let c = model.cycles_to_omni(m, b, reach) as i32;
+        let c = model.cycles_to_catch(m, b, reach) as i32;
         best = best.max(t as i32 - 1 - c);
         if best >= GUARD_SLACK_CAP {
             break;
@@ -455,7 +480,7 @@ fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, sk
         let d = (ball - g.point).angle();
         let half = std::f64::consts::FRAC_PI_2;
         let mut top = f64::MIN;
-        for b in [d, normalize_angle(d - half), normalize_angle(d + half)] {
+        for b in [d, normalize_angle(d - half), normalize_angle(d + half), normalize_angle(d - half / 2.0), normalize_angle(d + half / 2.0)] {
             let v = value(&slacks(&mover(g.point, b)));
             if v > top + 1e-9 {
                 top = v;
@@ -519,11 +544,53 @@ mod tests {
         let (dir, chance) = best_catch(&sp, 1.0, me, 0.0, ball).expect("catchable");
         assert!((dir - 0.5_f64.to_degrees()).abs() < 1e-9, "dir {dir}");
         assert_eq!(chance, sp.catch_probability);
-        // Stretched (1.3): sure to 1.2 * 0.7 = 0.84 m, then falling to 0 at 1.56 m.
-        let (_, half) = best_catch(&sp, 1.3, me, 0.0, me + Vec2::new(1.2, 0.0)).expect("catchable");
-        assert!((half - sp.catch_probability * (1.56 - 1.2) / (1.56 - 0.84)).abs() < 1e-9, "{half}");
-        // Beyond the catch length, or behind the body (catch angles +-90 deg): no catch.
-        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.25, 0.0)), None);
+        // Beyond the catch length straight ahead, the rectangle turned so its
+        // far corner holds the ball: sure up to sqrt(1.2^2 + 0.5^2) = 1.30 m.
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.29, 0.0)).map(|c| c.1), Some(sp.catch_probability));
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(1.31, 0.0)), None);
+        // Stretched (1.3): sure to 1.2 * 0.7 = 0.84 m, falling to 0 at 1.56 m
+        // along the rectangle; at 1.2 m the turned rectangle holds the ball at
+        // x = sqrt(1.2^2 - 0.5^2) = 1.091 m.
+        let (_, part) = best_catch(&sp, 1.3, me, 0.0, me + Vec2::new(1.2, 0.0)).expect("catchable");
+        let x = (1.44_f64 - 0.25).sqrt();
+        assert!((part - sp.catch_probability * (1.56 - x) / (1.56 - 0.84)).abs() < 1e-3, "{part}");
+        // Behind the shoulders: only within W/2 = 0.5 m of the body's centre line.
+        assert!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(-0.45, 1.0)).is_some());
+        assert_eq!(best_catch(&sp, 1.0, me, 0.0, me + Vec2::new(-0.55, 1.0)), None);
         assert_eq!(best_catch(&sp, 1.0, me, 0.0, me - Vec2::new(1.0, 0.0)), None);
+    }
+
+    /// The server's test (rcss-physics 7): the catch direction clipped to the
+    /// catch angles, the ball inside the L x W rectangle turned to it.
+    /// `inset`: the ball at least that far inside the rectangle.
+    fn server_catches(sp: &ServerParams, me: Vec2, body: f64, ball: Vec2, dir_deg: f64, inset: f64) -> bool {
+        let dir = dir_deg.clamp(sp.min_catch_angle, sp.max_catch_angle).to_radians();
+        let rel = (ball - me).rotate(-(body + dir));
+        rel.x >= inset && rel.x <= sp.catchable_area_l - inset && rel.y.abs() <= sp.catchable_area_w / 2.0 - inset
+    }
+
+    #[test]
+    fn every_ball_some_catch_direction_covers_is_caught_and_no_other() {
+        let sp = Profile::v19().server;
+        let me = Vec2::new(-50.0, 3.0);
+        let mut caught = 0;
+        for body_deg in [0.0_f64, 37.0, -120.0, 180.0] {
+            let body = body_deg.to_radians();
+            for i in -16..=16 {
+                for j in -16..=16 {
+                    let ball = me + Vec2::new(i as f64 * 0.0875, j as f64 * 0.0875);
+                    // Some direction covers it 1 mm inside, by a scan of the catch angles (0.05 deg steps).
+                    let coverable = (0..=3600).any(|s| server_catches(&sp, me, body, ball, -90.0 + s as f64 * 0.05, 1e-3));
+                    match best_catch(&sp, 1.0, me, body, ball) {
+                        Some((dir, _)) => {
+                            assert!(server_catches(&sp, me, body, ball, dir, 0.0), "body {body_deg} ball {ball:?}: dir {dir} misses");
+                            caught += 1;
+                        }
+                        None => assert!(!coverable, "body {body_deg} ball {ball:?}: a direction covers it"),
+                    }
+                }
+            }
+        }
+        assert!(caught > 1000, "{caught}");
     }
 }

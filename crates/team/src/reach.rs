@@ -31,6 +31,10 @@ pub struct TypeMotion {
     pub catch_sure_length: f64,
     /// Catch length beyond which a catch always fails (m).
     pub catch_max_length: f64,
+    /// How far behind the body's centre (m) the catch region reaches:
+    /// half the rectangle's width when the catch direction is limited to
+    /// +-90 deg of the body (v17+), unbounded when it may point anywhere.
+    pub catch_back: f64,
     /// `dash_table[n]`: distance of `n` consecutive full dashes from rest at effort_max (m).
     pub dash_table: [f64; MAX_CYCLES + 1],
     /// The same without the speed cap: linear in the dash's effectiveness,
@@ -70,6 +74,7 @@ impl TypeMotion {
             catch_reach: (l_max * l_max + sp.catchable_area_w * sp.catchable_area_w / 4.0).sqrt(),
             catch_sure_length: l_min.min(l_max),
             catch_max_length: l_max,
+            catch_back: if sp.max_catch_angle >= 180.0 && sp.min_catch_angle <= -180.0 { f64::INFINITY } else { sp.catchable_area_w / 2.0 },
             dash_table,
             free_dash_table,
             omni,
@@ -100,6 +105,45 @@ impl TypeMotion {
             back - (back - side) * (1.0 - (a - 90.0) / 90.0)
         }
     }
+}
+
+/// The union of the catch rectangles (length L, width W) over the catch
+/// directions of +-90 deg of the body (rcss-physics 7, v17+) is the disc of
+/// the rectangle's far corner, sqrt(L^2 + W^2/4), cut by the line W/2
+/// behind the body's centre: a rectangle turned to +-90 deg covers W/2 of
+/// the back, and no direction covers more. `rel` is ball - goalie in the
+/// body frame (x forward); `radius` at most the far corner's distance.
+#[inline]
+pub fn in_catch_region(rel: Vec2, radius: f64, back: f64) -> bool {
+    rel.norm_sq() <= radius * radius && rel.x >= -back
+}
+
+/// Offsets (cos, sin) of the catch region's rim points tried around the
+/// target's direction: the best point is rarely straight at it, since a
+/// dash is fastest along the body.
+const RIM_OFFSETS: [(f64, f64); 11] = [
+    (1.0, 0.0),
+    (0.984_807_753_012_208, 0.173_648_177_666_930_35),
+    (0.984_807_753_012_208, -0.173_648_177_666_930_35),
+    (0.939_692_620_785_908_4, 0.342_020_143_325_668_7),
+    (0.939_692_620_785_908_4, -0.342_020_143_325_668_7),
+    (0.866_025_403_784_438_6, 0.5),
+    (0.866_025_403_784_438_6, -0.5),
+    (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+    (std::f64::consts::FRAC_1_SQRT_2, -std::f64::consts::FRAC_1_SQRT_2),
+    (0.5, 0.866_025_403_784_438_6),
+    (0.5, -0.866_025_403_784_438_6),
+];
+
+/// A run that ends with the ball inside the catch region: `turns` turns
+/// (to the body direction `body`, rad, global), then dashes (at any angle
+/// to that body) to `end` (global), `cycles` in all.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CatchPlan {
+    pub turns: u32,
+    pub body: f64,
+    pub end: Vec2,
+    pub cycles: u32,
 }
 
 /// One way of running at a point: `turns` turns first, then dashes at
@@ -305,6 +349,88 @@ impl ReachModel {
         best
     }
 
+    /// The fastest way to have `target` (a point of the ball's path) inside
+    /// the catch region of radius `radius` ([`in_catch_region`]) from the
+    /// drift point `from`: 0-4 turns towards the target, then dashes at any
+    /// angle to the body at that angle's effectiveness, to a point from which
+    /// the body's catch directions cover the ball (a goalie that back-dashes
+    /// to a ball behind it cannot catch it). Without angled dashes, the run
+    /// of [`Self::plan_run`] with the ball straight ahead. None beyond
+    /// `MAX_CYCLES`.
+    pub fn plan_catch(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<CatchPlan> {
+        let t = self.motion(m.player_type);
+        let to = target - from;
+        let dist = to.norm();
+        if t.omni.is_none() {
+            let plan = self.plan_run(m, from, target, radius)?;
+            let body = if plan.turns > 0 { to.angle() } else { m.body };
+            let end = if dist > radius { target - to * (radius / dist) } else { from };
+            return Some(CatchPlan { turns: plan.turns, body, end, cycles: plan.cycles });
+        }
+        let back = t.catch_back.min(radius);
+        let rim_y = (radius * radius - back * back).max(0.0).sqrt();
+        let scale = (m.effort / t.effort_max).clamp(0.1, 1.0);
+        let diff = normalize_angle(to.angle() - m.body);
+        let caps = self.turn_capacities(m);
+        let mut best: Option<CatchPlan> = None;
+        let mut turned = 0.0;
+        for turns in 0..=MAX_TURNS {
+            if turns > 0 {
+                if turned >= diff.abs() {
+                    break; // facing the target already: more turns cannot help
+                }
+                turned += caps[turns - 1];
+            }
+            let body = normalize_angle(m.body + diff.signum() * turned.min(diff.abs()));
+            let w = to.rotate(-body);
+            if in_catch_region(w, radius, back) {
+                let cycles = if turns == 0 && !in_catch_region((target - m.pos).rotate(-m.body), radius, back) { 1 } else { turns as u32 };
+                if best.is_none_or(|b| cycles < b.cycles) {
+                    best = Some(CatchPlan { turns: turns as u32, body, end: from, cycles });
+                }
+                break;
+            }
+            let limit = best.map_or(MAX_CYCLES, |b| (b.cycles as usize).saturating_sub(1)).saturating_sub(turns);
+            if limit == 0 || t.dash_table[limit] * scale + radius < dist {
+                continue;
+            }
+            let u = w / dist;
+            let mut found: Option<(usize, Vec2)> = None;
+            let mut try_rim = |c: Vec2| {
+                if c.x < -back - 1e-9 {
+                    return;
+                }
+                let e = w - c;
+                let need = e.norm();
+                let rate = t.dash_rate(e.angle());
+                let top = found.map_or(limit, |(n, _)| n - 1);
+                if top == 0 || t.dash_distance(top, rate, scale) < need {
+                    return;
+                }
+                let n = (1..=top).find(|&n| t.dash_distance(n, rate, scale) >= need).unwrap_or(top);
+                found = Some((n, e));
+            };
+            for (c, s) in RIM_OFFSETS {
+                try_rim(Vec2::new(u.x * c - u.y * s, u.x * s + u.y * c) * radius);
+            }
+            if back < radius {
+                try_rim(Vec2::new(-back, rim_y));
+                try_rim(Vec2::new(-back, -rim_y));
+                try_rim(Vec2::new(-back, w.y.clamp(-rim_y, rim_y)));
+            }
+            if let Some((n, e)) = found {
+                best = Some(CatchPlan { turns: turns as u32, body, end: from + e.rotate(body), cycles: (turns + n) as u32 });
+            }
+        }
+        best
+    }
+
+    /// Cycles to have `target` inside the catch region of radius `radius` ([`Self::plan_catch`], capped at `MAX_CYCLES`).
+    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64) -> u32 {
+        let from = self.inertia_point(m);
+        self.plan_catch(m, from, target, radius).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+    }
+
     /// Cycles to have `target` within `radius` with turns and angled dashes
     /// ([`Self::plan_run`], capped at `MAX_CYCLES`).
     pub fn cycles_to_omni(&self, m: &Mover, target: Vec2, radius: f64) -> u32 {
@@ -342,12 +468,13 @@ impl ReachModel {
     }
 
     /// The physics bound of a save: the first cycle `t` at which a goalie
-    /// moving as `m` (same frame as the ball) could have the ball within
-    /// its catchable area (stretch included, the far corner of the catch
-    /// rectangle) at a point of `path` (`path[t]` = the ball after `t`
-    /// steps) that is still in front of the goal line `line_x` and for
-    /// which `catchable(point)` holds (the goalie's penalty area). None if
-    /// the ball crosses the line (or the path ends) first.
+    /// moving as `m` (same frame as the ball) could have the ball inside its
+    /// catch region (stretch included: the far corner of the catch
+    /// rectangle, within the catch directions, [`Self::plan_catch`]) at a
+    /// point of `path` (`path[t]` = the ball after `t` steps) that is still
+    /// in front of the goal line `line_x` and for which `catchable(point)`
+    /// holds (the goalie's penalty area). None if the ball crosses the line
+    /// (or the path ends) first.
     pub fn first_catch_cycle(
         &self,
         m: &Mover,
@@ -355,7 +482,9 @@ impl ReachModel {
         line_x: f64,
         catchable: impl Fn(Vec2) -> bool,
     ) -> Option<u32> {
-        let reach = self.motion(m.player_type).catch_reach;
+        let motion = self.motion(m.player_type);
+        let (reach, back) = (motion.catch_reach, motion.catch_back);
+        let scale = (m.effort / motion.effort_max).clamp(0.1, 1.0);
         let from = self.inertia_point(m);
         let ahead = |b: Vec2| (b.x - line_x) * line_x.signum() < 0.0;
         for (t, &b) in path.iter().enumerate() {
@@ -366,9 +495,10 @@ impl ReachModel {
                 continue;
             }
             let reached = if t == 0 {
-                m.pos.dist(b) <= reach
+                in_catch_region((b - m.pos).rotate(-m.body), reach, back)
             } else {
-                self.can_reach_omni(m, from, b, reach, t)
+                let bound = motion.dash_table[t.min(MAX_CYCLES)] * scale + reach;
+                from.dist_sq(b) <= bound * bound && self.plan_catch(m, from, b, reach).is_some_and(|p| p.cycles as usize <= t)
             };
             if reached {
                 return Some(t as u32);
@@ -472,6 +602,56 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_catch_region_is_the_union_of_the_catch_rectangles() {
+        let (profile, model) = model();
+        let sp = &profile.server;
+        let t = model.motion(0);
+        for i in -20..=20 {
+            for j in -20..=20 {
+                let rel = Vec2::new(i as f64 * 0.07, j as f64 * 0.07);
+                // Some catch direction in [-90, 90] deg (0.1 deg steps) holds it in its rectangle.
+                let covered = |inset: f64| {
+                    (0..=1800).any(|s| {
+                        let r = rel.rotate(-(-90.0 + s as f64 * 0.1_f64).to_radians());
+                        r.x >= inset && r.x <= sp.catchable_area_l - inset && r.y.abs() <= sp.catchable_area_w / 2.0 - inset
+                    })
+                };
+                let inside = in_catch_region(rel, t.catch_reach, t.catch_back);
+                if covered(1e-3) {
+                    assert!(inside, "{rel:?} is covered");
+                }
+                if inside {
+                    assert!(covered(-2e-3), "{rel:?} is not covered");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_catch_run_ends_with_the_ball_in_the_region_and_is_never_faster_than_a_run_at_the_ball() {
+        let (_, model) = model();
+        let t = model.motion(0);
+        for body in [0.0, 60.0, 90.0, 135.0, 180.0, -90.0] {
+            for &(x, y) in &[(3.0, 0.0), (0.0, 3.0), (0.0, -3.0), (-2.0, 1.0), (-6.0, -4.0), (1.0, -8.0), (0.3, 1.6)] {
+                let me = standing(Vec2::ZERO, body);
+                let target = Vec2::new(x, y);
+                let plan = model.plan_catch(&me, me.pos, target, t.catch_reach).expect("a plan");
+                let rel = (target - plan.end).rotate(-plan.body);
+                assert!(in_catch_region(rel, t.catch_reach + 1e-9, t.catch_back + 1e-9), "body {body} target {target:?}: {plan:?}");
+                let run = model.plan_run(&me, me.pos, target, t.catch_reach).expect("a run");
+                assert!(plan.cycles >= run.cycles, "body {body} target {target:?}: {plan:?} {run:?}");
+            }
+        }
+        // Side-on along the line (facing +y), a ball 3 m to its back: a back
+        // dash would leave the ball behind the shoulders, so it turns first.
+        let me = standing(Vec2::ZERO, 90.0);
+        let plan = model.plan_catch(&me, me.pos, Vec2::new(0.0, -3.0), t.catch_reach).expect("a plan");
+        let run = model.plan_run(&me, me.pos, Vec2::new(0.0, -3.0), t.catch_reach).expect("a run");
+        assert_eq!((run.turns, plan.turns), (0, 1), "{run:?} {plan:?}");
+        assert!(plan.cycles >= run.cycles, "{run:?} {plan:?}");
     }
 
     #[test]
