@@ -19,12 +19,13 @@ pub fn opponents_controlling_ball(world: &World, i: usize) -> Vec<usize> {
         .collect()
 }
 
-/// The "charge" conditions: the victim was dashing, stands between the
-/// tackler and the ball, and faces away from the tackler.
+/// The "charge" conditions: the victim was dashing (in this cycle, or in
+/// the cycle before as rcssserver counts it), stands between the tackler
+/// and the ball, and faces away from the tackler.
 fn is_charge(world: &World, tackler: usize, victim: usize) -> bool {
     let t = &world.players[tackler];
     let v = &world.players[victim];
-    if !v.dashed {
+    if !v.dashed && !v.dashed_before {
         return false;
     }
     let to_ball = world.ball.pos - t.pos;
@@ -70,11 +71,20 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
     }
     let offender = world.players[tackler].id;
     let side = offender.side;
+    let at = world.ball.pos;
+    let in_own_area = pitch::in_penalty_area(at, -side.sign(), 0.0);
+    let next = if in_own_area { PlayMode::indirect_free_kick(side.opponent()) } else { PlayMode::free_kick(side.opponent()) };
+    // The foul first, then the card (FoulRef::callYellowCard: callFoul,
+    // then Stadium::yellowCard; the real rcl has `foul_charge_r`, then
+    // `yellow_card_r_6`, in the same cycle).
+    super::apply_call(world, Call::at(PlayMode::foul_charge(side), at).then(next, Some(at)), sink);
     if intentional && dangerous {
         let p = &mut world.players[tackler];
         if p.yellow_card {
             p.red_card = true;
             p.state |= state::RED_CARD | state::DISCARD;
+            // rcssserver's Stadium::yellowCard announces the second yellow, then the red.
+            sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::YellowCard(offender)));
             sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::RedCard(offender)));
             send_off(world, tackler);
         } else {
@@ -83,10 +93,6 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
             sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::YellowCard(offender)));
         }
     }
-    let at = world.ball.pos;
-    let in_own_area = pitch::in_penalty_area(at, -side.sign(), 0.0);
-    let next = if in_own_area { PlayMode::indirect_free_kick(side.opponent()) } else { PlayMode::free_kick(side.opponent()) };
-    super::apply_call(world, Call::at(PlayMode::foul_charge(side), at).then(next, Some(at)), sink);
 }
 
 /// A red card removes the player from the match.

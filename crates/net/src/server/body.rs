@@ -3,7 +3,7 @@
 //! buffer.
 
 use super::player::Slot;
-use goalmine_core::params::push_float;
+use goalmine_core::params::{push_float, push_int};
 use goalmine_core::{math, normalize_angle, state, PlayMode, Side, ViewQuality};
 use goalmine_engine::World;
 use std::io::Write;
@@ -49,13 +49,27 @@ fn arm_target(world: &World, slot: &Slot) -> (f64, i64) {
     }
 }
 
+/// Appends `label` and the integer `v`, without the formatting machinery
+/// (the sensors print some 40 integers per player and cycle).
+fn tag(out: &mut Vec<u8>, label: &str, v: impl Into<i64>) {
+    out.extend_from_slice(label.as_bytes());
+    push_int(out, v.into());
+}
+
+fn text(out: &mut Vec<u8>, parts: &[&str]) {
+    for p in parts {
+        out.extend_from_slice(p.as_bytes());
+    }
+}
+
 /// `(sense_body T ...)` for `slot`'s player.
 pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
     let v = slot.version;
     let p = &world.players[slot.id.index()];
     let c = &p.counters;
     out.clear();
-    let _ = write!(out, "(sense_body {} (view_mode {} {}) (stamina ", world.time, quality_name(p.view_quality), slot.view.name());
+    tag(out, "(sense_body ", world.time);
+    text(out, &[" (view_mode ", quality_name(p.view_quality), " ", slot.view.name(), ") (stamina "]);
     push_float(out, p.stamina);
     out.push(b' ');
     push_float(out, p.effort);
@@ -67,36 +81,53 @@ pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
     push_float(out, quantize(p.vel.norm(), 0.01));
     if v >= 6 {
         let dir = normalize_angle(math::atan2(p.vel.y, p.vel.x) - p.body - p.neck);
-        let _ = write!(out, " {}", trunc_deg(dir));
+        tag(out, " ", trunc_deg(dir));
     }
     out.push(b')');
     if v >= 5 {
-        let _ = write!(out, " (head_angle {})", trunc_deg(p.neck));
+        tag(out, " (head_angle ", trunc_deg(p.neck));
+        out.push(b')');
     }
-    let _ = write!(out, " (kick {}) (dash {}) (turn {}) (say {})", c.kick, c.dash, c.turn, c.say);
+    tag(out, " (kick ", c.kick);
+    tag(out, ") (dash ", c.dash);
+    tag(out, ") (turn ", c.turn);
+    tag(out, ") (say ", c.say);
+    out.push(b')');
     if v >= 5 {
-        let _ = write!(out, " (turn_neck {})", c.turn_neck);
+        tag(out, " (turn_neck ", c.turn_neck);
+        out.push(b')');
     }
     if v >= 7 {
-        let _ = write!(out, " (catch {}) (move {}) (change_view {})", c.catch, c.moves, c.change_view);
+        tag(out, " (catch ", c.catch);
+        tag(out, ") (move ", c.moves);
+        tag(out, ") (change_view ", c.change_view);
+        out.push(b')');
     }
     if v >= 18 {
-        let _ = write!(out, " (change_focus {})", c.change_focus);
+        tag(out, " (change_focus ", c.change_focus);
+        out.push(b')');
     }
     if v >= 8 {
         let (dist, dir) = arm_target(world, slot);
-        let _ = write!(out, " (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+        tag(out, " (arm (movable ", slot.arm.movable);
+        tag(out, ") (expires ", slot.arm.expires);
+        out.extend_from_slice(b") (target ");
         push_float(out, dist);
-        let _ = write!(out, " {}) (count {}))", dir, c.pointto);
+        tag(out, " ", dir);
+        tag(out, ") (count ", c.pointto);
+        out.extend_from_slice(b"))");
         match slot.attention {
             Some(t) => {
                 let _ = write!(out, " (focus (target {} {}) (count {}))", t.side.letter(), t.unum, c.attentionto);
             }
             None => {
-                let _ = write!(out, " (focus (target none) (count {}))", c.attentionto);
+                tag(out, " (focus (target none) (count ", c.attentionto);
+                out.extend_from_slice(b"))");
             }
         }
-        let _ = write!(out, " (tackle (expires {}) (count {}))", p.tackle_cycles, c.tackle);
+        tag(out, " (tackle (expires ", p.tackle_cycles);
+        tag(out, ") (count ", c.tackle);
+        out.extend_from_slice(b"))");
     }
     if v >= 12 {
         out.extend_from_slice(b" (collision");
@@ -112,7 +143,8 @@ pub fn sense_body(out: &mut Vec<u8>, world: &World, slot: &Slot) {
         out.push(b')');
     }
     if v >= 14 {
-        let _ = write!(out, " (foul (charged {}) (card {}))", p.foul_cycles, card_name(p));
+        tag(out, " (foul (charged ", p.foul_cycles);
+        text(out, &[") (card ", card_name(p), "))"]);
     }
     if v >= 18 {
         out.extend_from_slice(b" (focus_point ");
@@ -157,24 +189,13 @@ pub fn fullstate_with(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usiz
     let p = &world.players[me];
     let c = &p.counters;
     out.clear();
-    let _ = write!(
-        out,
-        "(fullstate {} (pmode {}) (vmode {} {}) (count {} {} {} {} {} {} {} {}",
-        world.time,
-        fullstate_mode(world),
-        quality_name(p.view_quality),
-        slot.view.name(),
-        c.kick,
-        c.dash,
-        c.turn,
-        c.catch,
-        c.moves,
-        c.turn_neck,
-        c.change_view,
-        c.say
-    );
+    tag(out, "(fullstate ", world.time);
+    text(out, &[" (pmode ", fullstate_mode(world), ") (vmode ", quality_name(p.view_quality), " ", slot.view.name(), ") (count"]);
+    for n in [c.kick, c.dash, c.turn, c.catch, c.moves, c.turn_neck, c.change_view, c.say] {
+        tag(out, " ", n);
+    }
     if v >= 18 {
-        let _ = write!(out, " {}", c.change_focus);
+        tag(out, " ", c.change_focus);
     }
     let target = match slot.arm.target {
         Some(t) if slot.arm.expires > 0 => {
@@ -183,11 +204,17 @@ pub fn fullstate_with(out: &mut Vec<u8>, world: &World, slots: &[Slot], me: usiz
         }
         _ => (0.0, 0.0),
     };
-    let _ = write!(out, ") (arm (movable {}) (expires {}) (target ", slot.arm.movable, slot.arm.expires);
+    tag(out, ") (arm (movable ", slot.arm.movable);
+    tag(out, ") (expires ", slot.arm.expires);
+    out.extend_from_slice(b") (target ");
     push_float(out, target.0);
-    let _ = write!(out, " {}) (count {}))", target.1, c.pointto);
+    // Whole degrees as a float: `-0` stays `-0`.
+    let _ = write!(out, " {}", target.1);
+    tag(out, ") (count ", c.pointto);
     let (us, them) = (slot.id.side.index(), slot.id.side.opponent().index());
-    let _ = write!(out, " (score {} {})", world.score[us], world.score[them]);
+    tag(out, ")) (score ", world.score[us]);
+    tag(out, " ", world.score[them]);
+    out.push(b')');
     out.extend_from_slice(players);
     out.push(b')');
 }
@@ -238,7 +265,9 @@ pub fn fullstate_players(out: &mut Vec<u8>, world: &World, slots: &[Slot], focus
 #[cfg(test)]
 mod tests {
     use super::*;
+    use super::super::player::ViewWidth;
     use goalmine_core::{PlayerId, Profile, Vec2};
+    use std::f64::consts::PI;
 
     fn world_with(id: PlayerId) -> World {
         let mut w = World::new(Profile::v19(), 1).unwrap();
@@ -281,5 +310,170 @@ mod tests {
         let text = String::from_utf8(out).unwrap();
         assert!(text.starts_with("(fullstate 2 (pmode before_kick_off) (vmode high normal) (count 0 0 0 0 0 0 0 0 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (score 0 0) ((b) 0 0 0 0) ((p l 1 0) -50 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))"), "{text}");
         assert!(text.ends_with("((p r 1 g 0) 3 -37 0 0 180 0 (focus_point 0 0) (stamina 8000 1 1 130600)))"), "{text}");
+    }
+
+    /// C++'s `ostream << double` at its default precision, from Rust's
+    /// exact exponent form (`%g`'s rule: fixed notation for decimal
+    /// exponents -4..5, trailing zeros dropped), written without
+    /// `push_float`. Zero prints `0` either sign, as goalmine serve prints it.
+    fn cpp_double(v: f64) -> String {
+        if v == 0.0 {
+            return "0".into();
+        }
+        let e = format!("{v:.5e}");
+        let (mantissa, exp) = e.split_once('e').unwrap();
+        let exp: i32 = exp.parse().unwrap();
+        let trim = |t: &str| if t.contains('.') { t.trim_end_matches('0').trim_end_matches('.').to_string() } else { t.to_string() };
+        if (-4..6).contains(&exp) {
+            trim(&format!("{:.*}", (5 - exp) as usize, v))
+        } else {
+            format!("{}e{}{:02}", trim(mantissa), if exp < 0 { '-' } else { '+' }, exp.abs())
+        }
+    }
+
+    /// A fullstate printed the plain way, one receiver at a time, with
+    /// `format!` (rcss-protocol.md section 6).
+    fn fullstate_reference(world: &World, slots: &[Slot], me: usize) -> String {
+        let n = cpp_double;
+        let slot = &slots[me];
+        let p = &world.players[me];
+        let c = &p.counters;
+        let mode = match (world.play_mode, world.referee.holder) {
+            (PlayMode::FreeKickL, Some(_)) => "goalie_catch_ball_l".to_string(),
+            (PlayMode::FreeKickR, Some(_)) => "goalie_catch_ball_r".to_string(),
+            (m, _) => m.name().to_string(),
+        };
+        let q = if p.view_quality == ViewQuality::High { "high" } else { "low" };
+        let mut t = format!(
+            "(fullstate {} (pmode {mode}) (vmode {q} {}) (count {} {} {} {} {} {} {} {}",
+            world.time,
+            slot.view.name(),
+            c.kick,
+            c.dash,
+            c.turn,
+            c.catch,
+            c.moves,
+            c.turn_neck,
+            c.change_view,
+            c.say
+        );
+        if slot.version >= 18 {
+            t += &format!(" {}", c.change_focus);
+        }
+        let (dist, dir) = match slot.arm.target.filter(|_| slot.arm.expires > 0) {
+            Some(target) => {
+                let rel = target - p.pos;
+                (rel.norm(), normalize_angle(rel.angle() - p.body - p.neck).to_degrees().round_ties_even())
+            }
+            None => (0.0, 0.0),
+        };
+        t += &format!(") (arm (movable {}) (expires {}) (target {} {}) (count {}))", slot.arm.movable, slot.arm.expires, n(dist), dir, c.pointto);
+        let us = slot.id.side.index();
+        t += &format!(" (score {} {})", world.score[us], world.score[1 - us]);
+        let b = &world.ball;
+        t += &format!(" ((b) {} {} {} {})", n(b.pos.x), n(b.pos.y), n(b.vel.x), n(b.vel.y));
+        for (q, s) in world.players.iter().zip(slots).filter(|(q, _)| q.enabled) {
+            let side = if q.id.side == Side::Left { "l" } else { "r" };
+            let goalie = if q.goalie { " g" } else { "" };
+            t += &format!(" ((p {side} {}{goalie} {})", q.id.unum, q.player_type);
+            for v in [q.pos.x, q.pos.y, q.vel.x, q.vel.y, q.body.to_degrees(), q.neck.to_degrees()] {
+                t += &format!(" {}", n(v));
+            }
+            if let Some(target) = s.arm.target.filter(|_| s.arm.expires > 0) {
+                let rel = target - q.pos;
+                t += &format!(" {} {}", n(rel.norm()), n(normalize_angle(rel.angle() - q.body - q.neck)));
+            }
+            if slot.version >= 18 {
+                t += &format!(" (focus_point {} {})", n(s.focus.0), n(s.focus.1));
+            }
+            t += &format!(" (stamina {} {} {} {})", n(q.stamina), n(q.effort), n(q.recovery), n(q.capacity));
+            let action = if q.tackle_cycles > 0 {
+                " t"
+            } else if s.kick_marker {
+                " k"
+            } else if q.foul_cycles > 0 {
+                " f"
+            } else {
+                ""
+            };
+            let card = if q.red_card {
+                " r"
+            } else if q.yellow_card {
+                " y"
+            } else {
+                ""
+            };
+            t += &format!("{action}{card})");
+        }
+        t + ")"
+    }
+
+    /// The server's way (the ball and players printed once per protocol
+    /// generation and shared by the cycle's receivers, [`push_float`]'s fast
+    /// path) gives the very bytes of the plain way, on many random states.
+    #[test]
+    fn the_shared_fullstate_equals_the_plain_one_byte_for_byte() {
+        use goalmine_core::Rng;
+        let mut rng = Rng::new(20_261_221);
+        let mut w = World::new(Profile::v19(), 3).unwrap();
+        for i in 0..22 {
+            w.connect(PlayerId::from_index(i), i % 11 == 0);
+        }
+        let mut slots: Vec<Slot> = (0..22).map(|i| Slot::new(PlayerId::from_index(i))).collect();
+        // Values where printing is delicate: halves at the 6th digit, the
+        // carry into 1e+06, the ends of fixed notation, signed zeros.
+        let special = [0.0, -0.0, 0.5, 123456.5, 999999.7, 1e-4, 9.99999e-5, 1e-7, -2.5e-7, 99.99996, 0.1, 130600.0, 1e6, 52.5];
+        let value = |rng: &mut Rng, lo: f64, hi: f64| {
+            if rng.below(12) == 0 {
+                special[rng.below(special.len())] * if rng.below(2) == 0 { 1.0 } else { -1.0 }
+            } else {
+                rng.uniform(lo, hi)
+            }
+        };
+        let modes = [PlayMode::PlayOn, PlayMode::KickOffL, PlayMode::FreeKickL, PlayMode::FreeKickR, PlayMode::GoalKickR, PlayMode::BeforeKickOff, PlayMode::TimeOver];
+        let (mut players, mut out) = (Vec::new(), Vec::new());
+        for round in 0..100 {
+            w.time = rng.below(6000) as u32;
+            w.play_mode = modes[rng.below(modes.len())];
+            w.referee.holder = (rng.below(3) == 0).then_some(0);
+            w.score = [rng.below(5) as u32, rng.below(5) as u32];
+            w.ball.pos = Vec2::new(value(&mut rng, -55.0, 55.0), value(&mut rng, -36.0, 36.0));
+            w.ball.vel = Vec2::new(value(&mut rng, -3.0, 3.0), value(&mut rng, -3.0, 3.0));
+            for (p, s) in w.players.iter_mut().zip(slots.iter_mut()) {
+                p.enabled = rng.below(10) != 0;
+                p.pos = Vec2::new(value(&mut rng, -55.0, 55.0), value(&mut rng, -36.0, 36.0));
+                p.vel = Vec2::new(value(&mut rng, -1.2, 1.2), value(&mut rng, -1.2, 1.2));
+                p.body = value(&mut rng, -PI, PI);
+                p.neck = value(&mut rng, -PI / 2.0, PI / 2.0);
+                p.stamina = value(&mut rng, 0.0, 8000.0);
+                p.effort = value(&mut rng, 0.6, 1.0);
+                p.recovery = value(&mut rng, 0.5, 1.0);
+                p.capacity = value(&mut rng, 0.0, 130600.0);
+                p.player_type = rng.below(18);
+                p.tackle_cycles = if rng.below(8) == 0 { 1 + rng.below(9) as u32 } else { 0 };
+                p.foul_cycles = if rng.below(8) == 0 { 1 + rng.below(4) as u32 } else { 0 };
+                p.yellow_card = rng.below(6) == 0;
+                p.red_card = rng.below(20) == 0;
+                p.view_quality = if rng.below(4) == 0 { ViewQuality::Low } else { ViewQuality::High };
+                p.counters.kick = rng.below(300) as u32;
+                p.counters.dash = rng.below(3000) as u32;
+                p.counters.change_focus = rng.below(50) as u32;
+                p.counters.pointto = rng.below(9) as u32;
+                s.kick_marker = rng.below(6) == 0;
+                s.arm.target = (rng.below(4) == 0).then(|| Vec2::new(value(&mut rng, -60.0, 60.0), value(&mut rng, -40.0, 40.0)));
+                s.arm.expires = rng.below(21) as u32;
+                s.arm.movable = rng.below(6) as u32;
+                s.focus = (value(&mut rng, 0.0, 40.0), value(&mut rng, -90.0, 90.0));
+                s.version = [13, 17, 18, 19][rng.below(4)];
+                s.view = [ViewWidth::Narrow, ViewWidth::Normal, ViewWidth::Wide][rng.below(3)];
+            }
+            for generation in [false, true] {
+                fullstate_players(&mut players, &w, &slots, generation);
+                for me in (0..22).filter(|&i| (slots[i].version >= 18) == generation) {
+                    fullstate_with(&mut out, &w, &slots, me, &players);
+                    assert_eq!(String::from_utf8(out.clone()).unwrap(), fullstate_reference(&w, &slots, me), "round {round}, receiver {me}");
+                }
+            }
+        }
     }
 }

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x3453_028c_1679_3fb2, 0x2f58_9e99_0df5_7568, 0x2a2d_1067_a203_d38f);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0xe23f_1880_4d9e_abf7, 0x1311_f9a3_e511_b25e, 0x828a_7404_4d5b_b21a);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
