@@ -14,6 +14,8 @@ pub enum RefereeCall {
     RedCard(PlayerId),
     HalfTime,
     TimeUp,
+    /// Normal time is over and extra time would follow, but a team is missing.
+    TimeUpWithoutATeam,
     TimeExtended,
     /// The goal a penalty shoot-out uses (the goal of this side).
     PenaltyOnField(Side),
@@ -31,6 +33,7 @@ impl std::fmt::Display for RefereeCall {
             RefereeCall::RedCard(p) => write!(f, "red_card_{}_{}", p.side.letter(), p.unum),
             RefereeCall::HalfTime => f.write_str("half_time"),
             RefereeCall::TimeUp => f.write_str("time_up"),
+            RefereeCall::TimeUpWithoutATeam => f.write_str("time_up_without_a_team"),
             RefereeCall::TimeExtended => f.write_str("time_extended"),
             RefereeCall::PenaltyOnField(s) => write!(f, "penalty_onfield_{}", s.letter()),
             RefereeCall::PenaltyWinner(s) => write!(f, "penalty_winner_{}", s.letter()),

@@ -80,6 +80,13 @@ pub fn judge(world: &mut World, sink: &mut impl EventSink) -> Option<Call> {
         return None;
     }
     let extra = sp.nr_extra_halfs.max(0) as u32;
+    // Extra time needs two teams: rcssserver's TimeRef ends a match with a
+    // missing team once normal time is over, whatever the score.
+    let one_team_missing = [Side::Left, Side::Right].iter().any(|&s| !world.players.iter().any(|p| p.enabled && p.id.side == s));
+    if half >= normal && half < normal + extra && one_team_missing {
+        sink.event(world.time, world.stoppage, &Event::Referee(RefereeCall::TimeUpWithoutATeam));
+        return Some(Call::new(PlayMode::TimeOver));
+    }
     let level = world.score[0] == world.score[1];
     let last_normal = half == normal;
     let last_extra = half == normal + extra;

@@ -304,6 +304,20 @@ fn a_goal_at_the_end_of_the_first_half_does_not_shorten_the_second() {
 }
 
 #[test]
+fn no_extra_time_without_a_second_team() {
+    // rcssserver's TimeRef: at the end of normal time, a missing team ends the match
+    // (time_up_without_a_team) where two level teams would go to extra time.
+    let mut w = world_with(quiet(Profile::v19().with_extra_time(2, true)), &[(pid(L, 1), Vec2::new(-50.0, -30.0), 0.0)]);
+    w.profile.server.ball_stuck_area = -1.0;
+    w.referee.half = 2;
+    w.time = 5990;
+    let mut rec = Recorder::default();
+    idle(&mut w, 10, &mut rec);
+    assert_eq!((w.play_mode, w.time), (PlayMode::TimeOver, 6000));
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Referee(goalmine_engine::RefereeCall::TimeUpWithoutATeam))));
+}
+
+#[test]
 fn extra_time_when_level_and_enabled() {
     let mut w = ball_only(quiet(Profile::v19().with_extra_time(2, false)), Vec2::ZERO, Vec2::ZERO);
     w.profile.server.ball_stuck_area = -1.0;
