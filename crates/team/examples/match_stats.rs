@@ -31,6 +31,10 @@ struct Stats {
     /// Tackle commands per side, and those that won the ball.
     tackles: [u32; 2],
     tackles_won: [u32; 2],
+    ball_y: f64,
+    /// Kicks in play by where the ball was, in the kicker's own coordinates:
+    /// x 17.5-25-32-38-44-52.5 by |y| 0-5-10-15-20-25-30-40 (env HEAT=1 prints it).
+    heat: [[u32; 7]; 5],
 }
 
 impl EventSink for Stats {
@@ -52,6 +56,12 @@ impl EventSink for Stats {
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
             Event::Kick { player, .. } => {
                 self.kicks[player.side.index()] += 1;
+                let x = self.ball_x * player.side.sign();
+                let xb = [17.5, 25.0, 32.0, 38.0, 44.0, 52.6].windows(2).position(|w| (w[0]..w[1]).contains(&x));
+                let yb = [0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0].windows(2).position(|w| (w[0]..w[1]).contains(&self.ball_y.abs()));
+                if let (Some(i), Some(j)) = (xb, yb) {
+                    self.heat[i][j] += 1;
+                }
                 if let Some((prev, x)) = self.last {
                     let s = prev.side.index();
                     let kept = prev.side == player.side;
@@ -135,6 +145,9 @@ fn main() {
     let mut shot_dist = [0u32; 8];
     let mut shot_abs_y = 0.0;
     let mut tackles = [0u32; 2];
+    // The ball's |y| in play_on by its distance to either goal (`goalmine compare`'s bins 10-15,
+    // 15-20, 20-25, 25-30, 30-40 m): real attacks come down the wings.
+    let mut near_goal_y: [Vec<f64>; 5] = Default::default();
     for m in 0..n {
         let seed = seed0 + m;
         let mut world = World::new(profile.clone(), seed).expect("profile");
@@ -173,6 +186,7 @@ fn main() {
                 }
             }
             stats.ball_x = world.ball.pos.x;
+            stats.ball_y = world.ball.pos.y;
             // Intents of this cycle: the next frame shows their kicks.
             for t in teams.iter_mut() {
                 for intent in t.take_intents() {
@@ -193,6 +207,14 @@ fn main() {
             }
             if world.play_mode == PlayMode::PlayOn {
                 hist[((world.ball.pos.x + 55.0) / 10.0).clamp(0.0, 10.0) as usize] += 1;
+                let b = world.ball.pos;
+                for gx in [-goalmine_core::pitch::HALF_LENGTH, goalmine_core::pitch::HALF_LENGTH] {
+                    let d = b.dist(goalmine_core::Vec2::new(gx, 0.0));
+                    let bin = [10.0, 15.0, 20.0, 25.0, 30.0, 40.0].windows(2).position(|w| (w[0]..w[1]).contains(&d));
+                    if let Some(i) = bin {
+                        near_goal_y[i].push(b.y.abs());
+                    }
+                }
             }
         }
         world.write_frame(&mut frame);
@@ -235,6 +257,11 @@ fn main() {
         }
         for (total, o) in outcomes.iter_mut().zip(fate_counts(&found.fates)) {
             *total += o;
+        }
+        for (i, row) in stats.heat.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                total.heat[i][j] += v;
+            }
         }
         for (k, v) in stats.modes {
             *total.modes.entry(k).or_default() += v;
@@ -282,8 +309,22 @@ fn main() {
         f64::from(tackles[1]) / nf,
         f64::from(total.tackles_won[0] + total.tackles_won[1]) / nf
     );
+    let medians: Vec<String> = near_goal_y
+        .iter_mut()
+        .map(|v| {
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).map_or("-".into(), |m| format!("{m:.1}"))
+        })
+        .collect();
+    println!("median ball |y| (m) in play_on, ball 10-15/15-20/20-25/25-30/30-40 m from a goal: {}", medians.join(" / "));
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();
     println!("per match: {}", modes.join(", "));
+    if std::env::var_os("HEAT").is_some() {
+        println!("kicks per match by the ball's x (rows 17.5-25-32-38-44-52.5) and |y| (0-5-10-15-20-25-30-40), attacking direction");
+        for row in &total.heat {
+            println!("  {}", row.iter().map(|v| format!("{:6.1}", f64::from(*v) / nf)).collect::<Vec<_>>().join(" "));
+        }
+    }
     println!("seconds/match {:.3}", seconds / nf);
 }

@@ -141,7 +141,7 @@ impl PolicySpec {
     /// `naive` with no options on a command line (the `mid` preset's policy).
     pub const NAIVE: PolicySpec = PolicySpec::Naive { max_distance: 18.0 };
     /// `reach` with no options on a command line (the `mid_reach` preset's policy).
-    pub const REACH: PolicySpec = PolicySpec::Reach { targets: 9, max_distance: 24.0, safety: -2.0 };
+    pub const REACH: PolicySpec = PolicySpec::Reach { targets: 9, max_distance: 24.0, safety: 0.0 };
 
     /// The policy. A model spec (`Paper`, `Kok`) reads its model file here and
     /// panics, naming the file, if it cannot: use [`PolicySpec::try_build`]

@@ -10,7 +10,7 @@ pub const POLICY_NAMES: [&str; 4] = ["naive", "reach", "paper", "kok"];
 /// optional `?key=value&key=value` options:
 ///
 /// * `naive?max_distance=18` (defaults: [`PolicySpec::NAIVE`]);
-/// * `reach?targets=9&max_distance=24&safety=-2` (defaults: [`PolicySpec::REACH`]);
+/// * `reach?targets=9&max_distance=24&safety=0` (defaults: [`PolicySpec::REACH`]);
 /// * `paper:PATH?points=15&p_min=0.7&score_min=0.5&sigma=kok|refit&max_distance=35`
 ///   (defaults: [`PaperOptions::default`], the paper's);
 /// * `kok:PATH?points=15&threshold=0.5&sigma=kok|refit&max_distance=35`
