@@ -148,6 +148,8 @@ fn main() {
     // The ball's |y| in play_on by its distance to either goal (`goalmine compare`'s bins 10-15,
     // 15-20, 20-25, 25-30, 30-40 m): real attacks come down the wings.
     let mut near_goal_y: [Vec<f64>; 5] = Default::default();
+    // Intents and goals by the ball's distance to the goal (5 m bins), by the detector's fate.
+    let mut dist_goals = [[0u32; 2]; 8];
     for m in 0..n {
         let seed = seed0 + m;
         let mut world = World::new(profile.clone(), seed).expect("profile");
@@ -167,6 +169,7 @@ fn main() {
         // Mining's shot detector over the frames a log would hold, following every shot intent.
         let mut detector = ShotDetector::new(&world.profile, DetectorOptions::default()).with_player_types(world.player_types.clone());
         let mut s = [0usize; 2];
+        let mut intent_bins: Vec<((u32, PlayerId), usize)> = Vec::new();
         while world.play_mode != PlayMode::TimeOver && steps < 20_000 {
             if world.play_mode == PlayMode::BeforeKickOff {
                 waited += 1;
@@ -195,6 +198,7 @@ fn main() {
                     let b = world.ball.pos;
                     let d = b.dist(goalmine_core::Vec2::new(intent.shooter.side.sign() * goalmine_core::pitch::HALF_LENGTH, 0.0));
                     shot_dist[((d / 5.0) as usize).min(7)] += 1;
+                    intent_bins.push(((intent.time, intent.shooter), ((d / 5.0) as usize).min(7)));
                     shot_abs_y += b.y.abs();
                 }
             }
@@ -255,6 +259,12 @@ fn main() {
             total.tackles_won[i] += stats.tackles_won[i];
             shots[i] += s[i];
         }
+        for k in &found.fates {
+            if let Some((_, bin)) = intent_bins.iter().find(|(key, _)| *key == (k.cycle, k.shooter)) {
+                dist_goals[*bin][0] += 1;
+                dist_goals[*bin][1] += u32::from(matches!(k.fate, Fate::Ended { outcome: Outcome::Goal, .. }));
+            }
+        }
         for (total, o) in outcomes.iter_mut().zip(fate_counts(&found.fates)) {
             *total += o;
         }
@@ -302,6 +312,13 @@ fn main() {
         share(5, 8),
         shot_abs_y / f64::from(all.max(1))
     );
+    let rates: Vec<String> = dist_goals
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| g[0] > 0)
+        .map(|(i, g)| format!("{}-{} m {}/{} = {:.2}", i * 5, i * 5 + 5, g[1], g[0], f64::from(g[1]) / f64::from(g[0])))
+        .collect();
+    println!("intents' goal rate by distance: {}", rates.join(", "));
     println!(
         "tackles/match {:.1} ({:.1}-{:.1}), won {:.1}",
         f64::from(tackles[0] + tackles[1]) / nf,

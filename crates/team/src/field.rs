@@ -18,6 +18,16 @@ pub(crate) struct Pass {
     pub score: f64,
 }
 
+/// A dribble: the direction (rad) and speed of the self-pass, its score, and
+/// the clearance (m) from opponents along it.
+#[derive(Debug, Clone, Copy)]
+struct Dribble {
+    dir: f64,
+    speed: f64,
+    score: f64,
+    clearance: f64,
+}
+
 /// Where a pass may go.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PassRules {
@@ -37,6 +47,13 @@ const OPP_GOAL: Vec2 = Vec2::new(pitch::HALF_LENGTH, 0.0);
 /// Distance to the goal (m) within which a place gains value for being
 /// close to the goal, not only for being far upfield.
 const SHOOTING_ZONE: f64 = 22.0;
+
+/// |y| (m) beyond which a player is on a wing.
+const WING_Y: f64 = 14.0;
+
+/// x (m, own coordinates) from which a wide attack turns in towards the goal
+/// (the cut-back zone by the byline).
+const BYLINE_ZONE_X: f64 = 42.0;
 
 /// Attackers are marked man to man only this close to our goal (x, own
 /// coordinates: the last 22.5 m); farther out the defence holds its zones
@@ -210,7 +227,7 @@ impl Team {
         }
         let rules = PassRules { margin: self.skill.pass_margin, offside: true, min_x: -pitch::HALF_LENGTH, allow_two: press > 4.0 };
         let pass = self.best_pass(obs, k, rules);
-        let (dribble_dir, dribble_score, clearance) = self.best_dribble(k);
+        let Dribble { dir: dribble_dir, speed: dribble_speed, score: dribble_score, clearance } = self.best_dribble(obs, k);
         let ball = self.sit.ball;
         let danger = ball.x < -30.0 && ball.y.abs() < 25.0;
         if let Some(p) = pass {
@@ -231,13 +248,12 @@ impl Team {
                 return self.kick_cmd(obs, k, p.target, p.speed, false, true).map(|c| c.0);
             }
         }
-        self.dribble(obs, k, dribble_dir, press)
+        self.dribble(obs, k, dribble_dir, dribble_speed, press)
     }
 
-    /// A self-pass along `dir`: turn with the ball first when the body points
-    /// elsewhere and nobody presses, then kick the ball to where the player
-    /// will be after a kick and three dashes.
-    fn dribble(&mut self, obs: &Observation<'_>, k: usize, dir: f64, press: f64) -> Option<BodyCommand> {
+    /// A self-pass along `dir` at `speed`: turn with the ball first when the
+    /// body points elsewhere and nobody presses, then kick the ball ahead.
+    fn dribble(&mut self, obs: &Observation<'_>, k: usize, dir: f64, speed: f64, press: f64) -> Option<BodyCommand> {
         let me = self.sit.pl[k];
         let off = goalmine_core::normalize_angle(dir - me.body).abs();
         if off > 0.45 && press > 3.0 && self.sit.ball_vel.norm() < 0.25 {
@@ -249,19 +265,25 @@ impl Team {
             }
         }
         self.stats.dribbles += 1;
+        let target = self.sit.ball + Vec2::polar(10.0, dir);
+        self.kick_cmd(obs, k, target, speed, false, true).map(|c| c.0)
+    }
+
+    /// The kick speed that puts the ball along `dir` where mate `k` will be
+    /// after the kick and `dashes` dashes.
+    fn dribble_speed(&self, obs: &Observation<'_>, k: usize, dir: f64, dashes: usize) -> f64 {
         let sp = &obs.profile.server;
+        let me = self.sit.pl[k];
         let e = Vec2::polar(1.0, dir);
-        let model = self.model.as_ref()?;
+        let Some(model) = self.model.as_ref() else { return 0.6 };
         let motion = model.motion(me.player_type);
         let scale = (me.effort / motion.effort_max).clamp(0.1, 1.0);
         let carry = me.vel.dot(e).max(0.0) / (1.0 - motion.decay);
-        let player_travel = carry + motion.dash_table[3] * scale;
+        let player_travel = carry + motion.dash_table[dashes] * scale;
         let ahead = (self.sit.ball - me.pos).dot(e);
         let travel = (player_travel + 0.4 - ahead).max(0.3);
-        let d4 = sp.ball_decay.powi(4);
-        let speed = (travel * (1.0 - sp.ball_decay) / (1.0 - d4)).clamp(0.2, 1.4);
-        let target = self.sit.ball + e * 10.0;
-        self.kick_cmd(obs, k, target, speed, false, true).map(|c| c.0)
+        let n = dashes as i32 + 1;
+        (travel * (1.0 - sp.ball_decay) / (1.0 - sp.ball_decay.powi(n))).clamp(0.2, 1.4 + 0.1 * dashes as f64)
     }
 
     /// A hard kick upfield, away from opponents.
@@ -302,14 +324,21 @@ impl Team {
         best.1
     }
 
-    /// The best dribble direction (rad), its score, and the clearance (m)
-    /// from opponents along it.
-    fn best_dribble(&self, k: usize) -> (f64, f64, f64) {
+    /// The best dribble: a self-pass that the carrier reaches before every
+    /// opponent (the passes' safety test with the carrier as receiver), by
+    /// the place it gets the ball to; a short one (three dashes) or, in open
+    /// space, a long one (six), the way a winger runs at the byline.
+    fn best_dribble(&self, obs: &Observation<'_>, k: usize) -> Dribble {
         let s = &self.sit;
         let me = s.pl[k].pos;
         let goal_dir = (OPP_GOAL - me).angle();
-        let mut best = (goal_dir, f64::MIN, 0.0);
-        for off in [0.0, 0.4, -0.4, 0.8, -0.8, 1.2, -1.2, 1.6, -1.6] {
+        let mut best = Dribble { dir: goal_dir, speed: 0.6, score: f64::MIN, clearance: 0.0 };
+        let Some(model) = self.model.as_ref() else { return best };
+        let mut path = [Vec2::ZERO; PATH];
+        // A winger short of the byline also tries straight down the line.
+        let line = me.y.abs() > WING_Y && me.x > 0.0 && me.x < BYLINE_ZONE_X;
+        let offsets = [0.0, 0.4, -0.4, 0.8, -0.8, 1.2, -1.2, 1.6, -1.6, if line { -goal_dir } else { f64::NAN }];
+        for off in offsets.into_iter().filter(|o| !o.is_nan()) {
             let dir = goal_dir + off;
             let e = Vec2::polar(1.0, dir);
             let near = me + e * 2.5;
@@ -322,9 +351,29 @@ impl Team {
                 .filter(|o| o.enabled)
                 .map(|o| o.pos.dist(near).min(o.pos.dist(far)))
                 .fold(10.0_f64, f64::min);
-            let score = 0.6 * (attack_value(far) - attack_value(me)) + 0.5 * clearance.min(6.0) - 0.3 * off.abs();
-            if score > best.1 {
-                best = (dir, score, clearance);
+            for dashes in [3, 6] {
+                let speed = self.dribble_speed(obs, k, dir, dashes);
+                let n = model.ball_path(s.ball, e * speed, Vec2::new(pitch::HALF_LENGTH, pitch::HALF_WIDTH), &mut path).min(dashes + 4);
+                let Safety { cycles: safety, goalie_first } = dribble_safety(model, s, &path[..n], dashes as u32 + 1);
+                // A dribble into the goalie's hands is a ball given away.
+                if goalie_first && safety < 1.0 {
+                    continue;
+                }
+                if dashes > 3 && safety < 2.0 {
+                    continue;
+                }
+                let end = path[n - 1];
+                if end.x.abs() > pitch::HALF_LENGTH - 0.5 || end.y.abs() > pitch::HALF_WIDTH - 0.5 {
+                    continue;
+                }
+                // On the passes' scale (their 0.1 x of the receiving point), so
+                // that a dribble competes with a pass on what the ball reaches.
+                let score = 0.6 * (attack_value(end) - attack_value(me)) + 0.3 * clearance.min(6.0) + 0.5 * safety.clamp(-3.0, 4.0)
+                    - 0.3 * off.abs()
+                    + 0.1 * end.x;
+                if score > best.score {
+                    best = Dribble { dir, speed, score, clearance };
+                }
             }
         }
         best
@@ -383,9 +432,17 @@ impl Team {
                     continue;
                 }
                 let n = model.ball_path(ball, e * speed, Vec2::new(pitch::HALF_LENGTH, pitch::HALF_WIDTH), &mut path);
-                let Some(safety) = pass_safety(model, s, &path[..n], j, delay) else { continue };
-                // A ball into the shooting zone is worth a risk.
-                let margin = if recv.dist(OPP_GOAL) < SHOOTING_ZONE { rules.margin - 1.0 } else { rules.margin };
+                let Some(Safety { cycles: safety, goalie_first }) = pass_safety(model, s, &path[..n], j, delay) else { continue };
+                // A ball into the shooting zone is worth a risk, unless the
+                // risk is the goalie's catch: a goalie coming out with its
+                // arms wins a close race, so the receiver must be clearly first.
+                let margin = if goalie_first {
+                    rules.margin + 1.0
+                } else if recv.dist(OPP_GOAL) < SHOOTING_ZONE {
+                    rules.margin - 1.0
+                } else {
+                    rules.margin
+                };
                 if safety < margin {
                     continue;
                 }
@@ -402,21 +459,50 @@ impl Team {
     }
 }
 
+/// The safety of a ball on `path`: cycles by which our player gets it
+/// before every opponent, and whether the first opponent to get it is their
+/// goalie (who catches it, inside its area).
+#[derive(Debug, Clone, Copy)]
+struct Safety {
+    cycles: f64,
+    goalie_first: bool,
+}
+
+/// The first opponent cycle on `path` within `horizon` (kick delay
+/// included), and whether that opponent is the goalie.
+fn first_opponent(model: &ReachModel, s: &Situation, path: &[Vec2], horizon: usize, delay: u32) -> Option<(u32, bool)> {
+    s.pl[11..]
+        .iter()
+        .filter(|o| o.enabled)
+        .filter_map(|o| opponent_reach(model, o, path, horizon, delay).map(|t| (t, o.goalie)))
+        .min_by_key(|&(t, goalie)| (t, !goalie))
+}
+
 /// Cycles by which receiver `j` beats every opponent to the ball on `path`
 /// (None if the receiver does not get it within the path).
-fn pass_safety(model: &ReachModel, s: &Situation, path: &[Vec2], j: usize, delay: u32) -> Option<f64> {
+fn pass_safety(model: &ReachModel, s: &Situation, path: &[Vec2], j: usize, delay: u32) -> Option<Safety> {
     let recv = &s.pl[j];
     let ka = model.motion(recv.player_type).kickable_area;
     let (t_r, _) = model.intercept(&recv.mover(), path, ka * 0.9)?;
     let t_r = t_r + delay;
     let horizon = (t_r as usize + 4).min(path.len().saturating_sub(1)).min(MAX_CYCLES);
-    let mut first_opp = u32::MAX;
-    for o in s.pl[11..].iter().filter(|o| o.enabled) {
-        if let Some(t) = opponent_reach(model, o, path, horizon, delay) {
-            first_opp = first_opp.min(t);
-        }
+    Some(match first_opponent(model, s, path, horizon, delay) {
+        None => Safety { cycles: 8.0, goalie_first: false },
+        Some((t, goalie)) => Safety { cycles: t as f64 - t_r as f64, goalie_first: goalie },
+    })
+}
+
+/// Cycles by which the carrier's planned meeting with its own dribble (at
+/// cycle `meet`, after the kick and its dashes) comes before the first
+/// opponent that can reach the ball on `path`. The carrier does not touch
+/// the ball on the way (it runs), so an opponent anywhere on the path
+/// before `meet` wins it.
+fn dribble_safety(model: &ReachModel, s: &Situation, path: &[Vec2], meet: u32) -> Safety {
+    let horizon = path.len().saturating_sub(1).min(MAX_CYCLES);
+    match first_opponent(model, s, path, horizon, 0) {
+        None => Safety { cycles: 8.0, goalie_first: false },
+        Some((t, goalie)) => Safety { cycles: t as f64 - meet as f64, goalie_first: goalie },
     }
-    Some(if first_opp == u32::MAX { 8.0 } else { first_opp as f64 - t_r as f64 })
 }
 
 /// First cycle (kick delay included) at which an opponent reaches the ball

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x5192_d8aa_f94a_f418, 0xc96c_5bfd_0512_2a8e, 0xb5dc_4f92_6bc1_8b08);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x7cf1_c3c4_beeb_10bf, 0xb894_4f71_b678_0d7a, 0xab4c_2f56_5aa6_1b28);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {

@@ -2,6 +2,7 @@
 
 mod support;
 
+mod dribble;
 mod goalie;
 mod kick;
 mod matches;
