@@ -137,7 +137,7 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.8,
             stamina_threshold: 0.45,
         },
-        shoot: PolicySpec::Reach { targets: 11, max_distance: 25.0, safety: 0.0 },
+        shoot: PolicySpec::Reach { targets: 11, max_distance: 25.0, safety: -0.5 },
     },
     PresetParams {
         name: "elite",
@@ -150,7 +150,7 @@ pub const PRESETS: &[PresetParams] = &[
             goalie_skill: 0.95,
             stamina_threshold: 0.5,
         },
-        shoot: PolicySpec::Reach { targets: 15, max_distance: 25.0, safety: 0.5 },
+        shoot: PolicySpec::Reach { targets: 15, max_distance: 25.0, safety: 0.0 },
     },
 ];
 
