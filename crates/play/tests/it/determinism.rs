@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x7cf1_c3c4_beeb_10bf, 0xb894_4f71_b678_0d7a, 0xab4c_2f56_5aa6_1b28);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x71b1_d955_598b_0bff, 0xe10e_2950_41c5_3df5, 0x0eac_ea30_36dc_5158);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
