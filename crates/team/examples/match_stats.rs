@@ -31,6 +31,10 @@ struct Stats {
     /// Tackle commands per side, and those that won the ball.
     tackles: [u32; 2],
     tackles_won: [u32; 2],
+    ball_y: f64,
+    /// Kicks in play by where the ball was, in the kicker's own coordinates:
+    /// x 17.5-25-32-38-44-52.5 by |y| 0-5-10-15-20-25-30-40 (env HEAT=1 prints it).
+    heat: [[u32; 7]; 5],
 }
 
 impl EventSink for Stats {
@@ -52,6 +56,12 @@ impl EventSink for Stats {
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
             Event::Kick { player, .. } => {
                 self.kicks[player.side.index()] += 1;
+                let x = self.ball_x * player.side.sign();
+                let xb = [17.5, 25.0, 32.0, 38.0, 44.0, 52.6].windows(2).position(|w| (w[0]..w[1]).contains(&x));
+                let yb = [0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0].windows(2).position(|w| (w[0]..w[1]).contains(&self.ball_y.abs()));
+                if let (Some(i), Some(j)) = (xb, yb) {
+                    self.heat[i][j] += 1;
+                }
                 if let Some((prev, x)) = self.last {
                     let s = prev.side.index();
                     let kept = prev.side == player.side;
@@ -135,6 +145,11 @@ fn main() {
     let mut shot_dist = [0u32; 8];
     let mut shot_abs_y = 0.0;
     let mut tackles = [0u32; 2];
+    // The ball's |y| in play_on by its distance to either goal (`goalmine compare`'s bins 10-15,
+    // 15-20, 20-25, 25-30, 30-40 m): real attacks come down the wings.
+    let mut near_goal_y: [Vec<f64>; 5] = Default::default();
+    // Intents and goals by the ball's distance to the goal (5 m bins), by the detector's fate.
+    let mut dist_goals = [[0u32; 2]; 8];
     for m in 0..n {
         let seed = seed0 + m;
         let mut world = World::new(profile.clone(), seed).expect("profile");
@@ -154,6 +169,7 @@ fn main() {
         // Mining's shot detector over the frames a log would hold, following every shot intent.
         let mut detector = ShotDetector::new(&world.profile, DetectorOptions::default()).with_player_types(world.player_types.clone());
         let mut s = [0usize; 2];
+        let mut intent_bins: Vec<((u32, PlayerId), usize)> = Vec::new();
         while world.play_mode != PlayMode::TimeOver && steps < 20_000 {
             if world.play_mode == PlayMode::BeforeKickOff {
                 waited += 1;
@@ -173,6 +189,7 @@ fn main() {
                 }
             }
             stats.ball_x = world.ball.pos.x;
+            stats.ball_y = world.ball.pos.y;
             // Intents of this cycle: the next frame shows their kicks.
             for t in teams.iter_mut() {
                 for intent in t.take_intents() {
@@ -181,6 +198,7 @@ fn main() {
                     let b = world.ball.pos;
                     let d = b.dist(goalmine_core::Vec2::new(intent.shooter.side.sign() * goalmine_core::pitch::HALF_LENGTH, 0.0));
                     shot_dist[((d / 5.0) as usize).min(7)] += 1;
+                    intent_bins.push(((intent.time, intent.shooter), ((d / 5.0) as usize).min(7)));
                     shot_abs_y += b.y.abs();
                 }
             }
@@ -193,6 +211,14 @@ fn main() {
             }
             if world.play_mode == PlayMode::PlayOn {
                 hist[((world.ball.pos.x + 55.0) / 10.0).clamp(0.0, 10.0) as usize] += 1;
+                let b = world.ball.pos;
+                for gx in [-goalmine_core::pitch::HALF_LENGTH, goalmine_core::pitch::HALF_LENGTH] {
+                    let d = b.dist(goalmine_core::Vec2::new(gx, 0.0));
+                    let bin = [10.0, 15.0, 20.0, 25.0, 30.0, 40.0].windows(2).position(|w| (w[0]..w[1]).contains(&d));
+                    if let Some(i) = bin {
+                        near_goal_y[i].push(b.y.abs());
+                    }
+                }
             }
         }
         world.write_frame(&mut frame);
@@ -233,8 +259,19 @@ fn main() {
             total.tackles_won[i] += stats.tackles_won[i];
             shots[i] += s[i];
         }
+        for k in &found.fates {
+            if let Some((_, bin)) = intent_bins.iter().find(|(key, _)| *key == (k.cycle, k.shooter)) {
+                dist_goals[*bin][0] += 1;
+                dist_goals[*bin][1] += u32::from(matches!(k.fate, Fate::Ended { outcome: Outcome::Goal, .. }));
+            }
+        }
         for (total, o) in outcomes.iter_mut().zip(fate_counts(&found.fates)) {
             *total += o;
+        }
+        for (i, row) in stats.heat.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                total.heat[i][j] += v;
+            }
         }
         for (k, v) in stats.modes {
             *total.modes.entry(k).or_default() += v;
@@ -275,6 +312,13 @@ fn main() {
         share(5, 8),
         shot_abs_y / f64::from(all.max(1))
     );
+    let rates: Vec<String> = dist_goals
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| g[0] > 0)
+        .map(|(i, g)| format!("{}-{} m {}/{} = {:.2}", i * 5, i * 5 + 5, g[1], g[0], f64::from(g[1]) / f64::from(g[0])))
+        .collect();
+    println!("intents' goal rate by distance: {}", rates.join(", "));
     println!(
         "tackles/match {:.1} ({:.1}-{:.1}), won {:.1}",
         f64::from(tackles[0] + tackles[1]) / nf,
@@ -282,8 +326,22 @@ fn main() {
         f64::from(tackles[1]) / nf,
         f64::from(total.tackles_won[0] + total.tackles_won[1]) / nf
     );
+    let medians: Vec<String> = near_goal_y
+        .iter_mut()
+        .map(|v| {
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).map_or("-".into(), |m| format!("{m:.1}"))
+        })
+        .collect();
+    println!("median ball |y| (m) in play_on, ball 10-15/15-20/20-25/25-30/30-40 m from a goal: {}", medians.join(" / "));
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();
     println!("per match: {}", modes.join(", "));
+    if std::env::var_os("HEAT").is_some() {
+        println!("kicks per match by the ball's x (rows 17.5-25-32-38-44-52.5) and |y| (0-5-10-15-20-25-30-40), attacking direction");
+        for row in &total.heat {
+            println!("  {}", row.iter().map(|v| format!("{:6.1}", f64::from(*v) / nf)).collect::<Vec<_>>().join(" "));
+        }
+    }
     println!("seconds/match {:.3}", seconds / nf);
 }

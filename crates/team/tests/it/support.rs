@@ -44,6 +44,8 @@ pub struct Tally {
     pub tackles: [u32; 2],
     /// Tackle commands sent as intentional fouls (`(tackle DIR on)`), per side.
     pub foul_tackles: [u32; 2],
+    /// Every tackle command, per side.
+    pub tackle_attempts: [u32; 2],
     pub modes: Vec<PlayMode>,
 }
 
@@ -62,6 +64,7 @@ impl EventSink for Tally {
             Event::Tackle { player, success, foul } => {
                 self.tackles[player.side.index()] += success as u32;
                 self.foul_tackles[player.side.index()] += foul as u32;
+                self.tackle_attempts[player.side.index()] += 1;
             }
             Event::Referee(RefereeCall::PlayMode(m, _)) => self.modes.push(m),
             _ => {}
