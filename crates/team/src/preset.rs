@@ -116,7 +116,7 @@ pub const PRESETS: &[PresetParams] = &[
     },
     PresetParams {
         name: "mid",
-        description: "the reference team: small kick noise, safe passes, a good goalie; naive shots from 18 m",
+        description: "the reference team: small kick noise, safe passes, a good goalie; naive shots from 16 m",
         skill: Skill::MID,
         shoot: PolicySpec::NAIVE,
     },

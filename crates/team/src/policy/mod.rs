@@ -139,7 +139,7 @@ fn default_safety() -> f64 {
 
 impl PolicySpec {
     /// `naive` with no options on a command line (the `mid` preset's policy).
-    pub const NAIVE: PolicySpec = PolicySpec::Naive { max_distance: 18.0 };
+    pub const NAIVE: PolicySpec = PolicySpec::Naive { max_distance: 16.0 };
     /// `reach` with no options on a command line (the `mid_reach` preset's policy).
     pub const REACH: PolicySpec = PolicySpec::Reach { targets: 9, max_distance: 24.0, safety: 0.0 };
 

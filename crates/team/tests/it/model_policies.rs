@@ -262,7 +262,7 @@ fn kok_needs_an_lda_model() {
 
 #[test]
 fn policies_parse_with_options_and_defaults() {
-    assert_eq!(policy_from_str("naive").unwrap(), PolicySpec::Naive { max_distance: 18.0 });
+    assert_eq!(policy_from_str("naive").unwrap(), PolicySpec::Naive { max_distance: 16.0 });
     assert_eq!(policy_from_str("naive?max_distance=20").unwrap(), PolicySpec::Naive { max_distance: 20.0 });
     assert_eq!(policy_from_str("reach").unwrap(), PolicySpec::Reach { targets: 9, max_distance: 24.0, safety: 0.0 });
     let PolicySpec::Paper { model, options } = policy_from_str("paper:/m/mlp.json?points=9&p_min=0.6&score_min=0.4&sigma=refit").unwrap()
