@@ -50,7 +50,8 @@ def test_a_short_synch_match_through_udp(tmp_path: Path) -> None:
     thread.join(timeout=10)
     (report,) = result
     assert report.finished and report.cycles == 20 and report.teams == ("Pyteam", "")
-    assert "(hear 0 referee kick_off_l)" in heard and "(hear 20 referee time_up)" in heard
+    # rcssserver's default extra halves need two teams: with one, normal time ends the match.
+    assert "(hear 0 referee kick_off_l)" in heard and "(hear 20 referee time_up_without_a_team)" in heard
     assert report.rcg is not None and report.rcl is not None
     game = logs.read(report.rcg)
     assert len(game.frames) >= 20
