@@ -15,7 +15,7 @@ fn mid_pair(seed: u64) -> (Team, Team) {
 fn full_mid_vs_mid_matches_look_like_soccer() {
     // Six matches with fixed seeds. Real HELIOS matches have 6.5 goals, ~17
     // shots, ~5 catches and ~40 tackles; mid vs mid over 100 matches has
-    // 3.9 goals, 14.8 shots, 6.5 catches and 60 won tackles (BENCHMARKS.md).
+    // 4.1 goals, 12.2 shots, 7.6 catches and 62 tackles (BENCHMARKS.md, "The merged teams").
     let (mut goals, mut shots, mut catches, mut kick_ins, mut goal_kicks, mut corners) = (0, 0, 0, 0, 0, 0);
     let mut tackles = 0;
     let mut longest = 0;
