@@ -25,7 +25,7 @@ void set_server_params(gm_params* params) {
         {"goal_width", sp.goalWidth()},       {"ball_size", sp.ballSize()},
         {"ball_decay", sp.ballDecay()},       {"ball_speed_max", sp.ballSpeedMax()},
         {"ball_accel_max", sp.ballAccelMax()}, {"maxpower", sp.maxPower()},
-        {"catchable_area_l", sp.catchableAreaL()}, {"catchable_area_w", sp.catchableAreaW()},
+        {"catchable_area_l", sp.catchAreaLength()}, {"catchable_area_w", sp.catchAreaWidth()},
         {"max_dash_power", sp.maxDashPower()},
     };
     for (const auto& v : values) {
