@@ -2,7 +2,15 @@
 // coordinates (it always attacks x = +52.5), so attacks_positive_x = 1.
 #include "bhv_goalmine_shoot.h"
 
+#if __has_include("basic_actions/body_smart_kick.h")
+// helios-base today: the basic actions live in the team, in the global namespace.
+#include "basic_actions/body_smart_kick.h"
+using SmartKick = Body_SmartKick;
+#else
+// agent2d on librcsc <= 4.1: the basic actions are librcsc's.
 #include <rcsc/action/body_smart_kick.h>
+using SmartKick = rcsc::Body_SmartKick;
+#endif
 #include <rcsc/common/logger.h>
 #include <rcsc/common/player_type.h>
 #include <rcsc/common/server_param.h>
@@ -103,5 +111,5 @@ bool Bhv_GoalmineShoot::execute(rcsc::PlayerAgent* agent) {
     rcsc::dlog.addText(rcsc::Logger::SHOOT, "goalmine: shoot at (%.2f %.2f) p=%.2f score=%.2f", d.target.x, d.target.y,
                        d.p_inside_posts, d.score);
     // One kick at the speed the decision planned (its variables are those of this kick).
-    return rcsc::Body_SmartKick(rcsc::Vector2D(d.target.x, d.target.y), d.kick_speed, d.kick_speed * 0.96, 1).execute(agent);
+    return SmartKick(rcsc::Vector2D(d.target.x, d.target.y), d.kick_speed, d.kick_speed * 0.96, 1).execute(agent);
 }
