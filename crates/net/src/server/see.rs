@@ -218,21 +218,7 @@ impl Eye {
 /// ` N` for an integer, without the formatting machinery.
 fn push_int(out: &mut Vec<u8>, v: i64) {
     out.push(b' ');
-    if v < 0 {
-        out.push(b'-');
-    }
-    let mut digits = [0u8; 20];
-    let mut n = v.unsigned_abs();
-    let mut k = digits.len();
-    loop {
-        k -= 1;
-        digits[k] = b'0' + (n % 10) as u8;
-        n /= 10;
-        if n == 0 {
-            break;
-        }
-    }
-    out.extend_from_slice(&digits[k..]);
+    goalmine_core::params::push_int(out, v);
 }
 
 fn push_dir(out: &mut Vec<u8>, rad: f64) {
