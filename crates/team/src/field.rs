@@ -1,6 +1,9 @@
 //! A field player in play: with the ball (shoot, pass, dribble, clear),
 //! chasing it (the fastest mate by reach cycles), or positioning (formation,
 //! marking, blocking the shot lane).
+//!
+//! A little over 500 lines: the field player's one decision, in the order it
+//! is taken (the kick choices share its scoring of passes and dribbles).
 
 use crate::formation::{self, Role};
 use crate::kick;

@@ -6,6 +6,9 @@
 //! pass, clears or passes when it may not catch, and distributes after a
 //! catch with its moves. `goalie_skill` degrades this best: a lower skill
 //! catches only nearer the body, dashes less hard and stands less well.
+//!
+//! About 500 lines of behaviour and 100 of tests: one role's whole decision,
+//! in the order it is taken.
 
 use crate::field::PassRules;
 use crate::reach::{Mover, ReachModel, MAX_CYCLES};

@@ -9,6 +9,10 @@
 //! the drift of the player's current velocity. Everything here is a client's
 //! view: it uses only what a fullstate observation and the parameters sent at
 //! connection hold.
+//!
+//! About 540 lines of model and 180 of tests in one file: the reach table, the
+//! run and catch plans and the interception search all read the one per-type
+//! motion table and are kept with it.
 
 use goalmine_core::{math, normalize_angle, PlayerState, PlayerType, Profile, Vec2};
 use std::f64::consts::PI;
