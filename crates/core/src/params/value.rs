@@ -36,6 +36,13 @@ pub fn format_float(v: f64) -> String {
 pub fn push_float(out: &mut Vec<u8>, v: f64) {
     use std::io::Write;
     if v == 0.0 {
+        // C++'s ostream keeps the sign of a negative zero (`-0`): rcssserver
+        // prints one wherever its arithmetic leaves one, e.g. a small negative
+        // change quantised by `rint(x / q) * q`, or a still velocity component
+        // times a negative factor.
+        if v.is_sign_negative() {
+            out.push(b'-');
+        }
         out.push(b'0');
         return;
     }
@@ -325,5 +332,22 @@ mod tests {
         assert_eq!(format_float(1_234_567.0), "1.23457e+06");
         assert_eq!(format_float(99.99996), "100");
         assert_eq!(format_float(0.853022), "0.853022");
+    }
+
+    /// C++'s `ostream << double` (`%g` at precision 6) keeps a zero's sign,
+    /// and rcssserver's arithmetic makes negative zeros: `rint(x / q) * q`
+    /// of a small negative (`Quantize`), a zero times a negative factor.
+    /// The expected texts are the C library's (`printf("%g", -0.0)` is `-0`;
+    /// g++'s `std::cout << std::rint(-0.03 / 0.1) * 0.1` printed `-0`).
+    #[test]
+    fn negative_zero_prints_as_cpp_does() {
+        assert_eq!(format_float(-0.0), "-0");
+        assert_eq!(format_float(0.0), "0");
+        assert_eq!(format_float((-0.03f64 / 0.1).round_ties_even() * 0.1), "-0");
+        assert_eq!(format_float(30.0 * (-0.004f64 / 0.02).round_ties_even()), "-0");
+        assert_eq!(format_float(0.0 * -0.1), "-0");
+        // Only an exact zero: a tiny negative keeps its digits.
+        assert_eq!(format_float(-1e-7), "-1e-07");
+        assert_eq!(ParamValue::Float(-0.0).to_string(), "-0");
     }
 }

@@ -315,10 +315,10 @@ mod tests {
     /// C++'s `ostream << double` at its default precision, from Rust's
     /// exact exponent form (`%g`'s rule: fixed notation for decimal
     /// exponents -4..5, trailing zeros dropped), written without
-    /// `push_float`. Zero prints `0` either sign, as goalmine serve prints it.
+    /// `push_float`. A zero keeps its sign (`-0`), as C++ prints it.
     fn cpp_double(v: f64) -> String {
         if v == 0.0 {
-            return "0".into();
+            return if v.is_sign_negative() { "-0" } else { "0" }.into();
         }
         let e = format!("{v:.5e}");
         let (mantissa, exp) = e.split_once('e').unwrap();

@@ -134,7 +134,8 @@ pub fn push_tenths(out: &mut Vec<u8>, v: f64) {
     }
     let tenths = (v * 10.0).round() as i64;
     if tenths == 0 {
-        out.push(b'0');
+        // `-0` for a negative zero, as push_float (and C++) print it.
+        push_float(out, v);
         return;
     }
     let start = out.len();
@@ -518,6 +519,45 @@ mod tests {
             push_float(&mut b, v);
             assert_eq!(a, b, "{v}");
         }
+        // Small negatives quantise to a negative zero, which C++ prints `-0`.
+        for v in [-0.0, quantize(-0.04, 0.1), 0.0] {
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            push_tenths(&mut a, v);
+            push_float(&mut b, v);
+            assert_eq!(a, b, "{v}");
+        }
+        let mut a = Vec::new();
+        push_tenths(&mut a, quantize(-0.04, 0.1));
+        assert_eq!(a, b"-0");
+    }
+
+    /// rcssserver's change of a still flag seen by a slowly moving player
+    /// (`calcVel`): dist_chg = quant_dist * Quantize(-0.0001, 0.02) and
+    /// dir_chg = Quantize(-0.0029 deg, 0.1) are negative zeros, printed `-0`
+    /// by its ostream (rcss-protocol.md 5.1's real example has
+    /// `((f p r c) 35.9 0 -0 -0)`); a change that is exactly zero stays `0`
+    /// (its `dir_chg == 0.0 ? 0.0 : ...`).
+    #[test]
+    fn small_negative_changes_print_as_negative_zeros() {
+        let eye = |vel: Vec2| Eye {
+            pos: Vec2::new(0.0, 0.0),
+            vel,
+            head: 0.0,
+            head_unit: Vec2::new(1.0, 0.0),
+            cos_outer: 0.0,
+            focus: Vec2::new(0.0, 0.0),
+            half_cone: PI / 3.0,
+            high: true,
+        };
+        let flag = Vec2::new(10.0, 0.0);
+        let e = eye(Vec2::new(0.001, 0.0005));
+        let mut out = Vec::new();
+        push_changes(&mut out, &e, &e.sight(flag), Vec2::new(0.0, 0.0), 10.0);
+        assert_eq!(String::from_utf8(out).unwrap(), " -0 -0");
+        let e = eye(Vec2::new(0.0, 0.0));
+        let mut out = Vec::new();
+        push_changes(&mut out, &e, &e.sight(flag), Vec2::new(0.0, 0.0), 10.0);
+        assert_eq!(String::from_utf8(out).unwrap(), " 0 0");
     }
 
     #[test]
