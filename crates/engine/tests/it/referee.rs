@@ -428,3 +428,79 @@ fn tackle_behind_always_fails_in_v19() {
         assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Tackle { success: false, .. })));
     }
 }
+
+/// The referee's calls of a run, as the rcl names them.
+fn calls_of(rec: &Recorder) -> Vec<String> {
+    rec.events.iter().filter_map(|(_, _, e)| match e {
+        Event::Referee(c) => Some(c.to_string()),
+        _ => None,
+    }).collect()
+}
+
+/// l7's intentional foul on r5 (who dashed the cycle before) placed at
+/// `victim` with body `body` degrees, the ball at (1.2, 0): the calls.
+fn intentional_foul_on(victim: Vec2, body: f64, red_card_probability: f64, foul: bool) -> (World, Vec<String>) {
+    let mut w = world_with(
+        quiet(Profile::v19()),
+        &[(pid(L, 7), Vec2::new(0.0, 0.0), 0.0), (pid(R, 5), victim, body), (pid(R, 1), Vec2::new(50.0, 0.0), 180.0)],
+    );
+    w.player_types[0].foul_detect_probability = 1.0;
+    w.profile.server.red_card_probability = red_card_probability;
+    trainer::place_ball(&mut w, Vec2::new(1.2, 0.0), Vec2::ZERO);
+    let mut rec = Recorder::default();
+    step_with(&mut w, &[(pid(R, 5), BodyCommand::Dash { power: 0.0, dir: 0.0 })], &mut rec);
+    step_with(&mut w, &[(pid(L, 7), BodyCommand::Tackle { power_or_dir: 0.0, foul })], &mut rec);
+    assert!(rec.events.iter().any(|(_, _, e)| matches!(e, Event::Tackle { success: true, .. })), "the tackle succeeds");
+    let calls = calls_of(&rec);
+    (w, calls)
+}
+
+/// rcssserver's `Referee::checkFoul`: a victim counts as charged from
+/// behind only if it is no farther from the tackler than the ball
+/// (`player_rel.r2() > ball_dist2` skips it), even when it stands inside
+/// the corridor of the two players' sizes along the tackler's line to the
+/// ball. The foul is still called (the intentional foul was seen), without a card.
+#[test]
+fn a_victim_farther_than_the_ball_gets_no_card_for_the_tackler() {
+    // (1.1, 0.6): 1.1 along the line (short of the ball's 1.2), 0.6 across
+    // (= 0.3 + 0.3, the sizes), but 1.25 from the tackler (> 1.2).
+    let (w, calls) = intentional_foul_on(Vec2::new(1.1, 0.6), 0.0, 0.0, true);
+    assert_eq!(calls, ["foul_charge_l"]);
+    assert!(!w.player(pid(L, 7)).yellow_card);
+    // (0.7, 0.5): 0.86 from the tackler, 0.5 across: a charge from behind.
+    let (w, calls) = intentional_foul_on(Vec2::new(0.7, 0.5), 0.0, 0.0, true);
+    assert_eq!(calls, ["foul_charge_l", "yellow_card_l_7"]);
+    assert!(w.player(pid(L, 7)).yellow_card);
+}
+
+/// checkFoul skips a victim only when its body is more than 90 degrees off
+/// the tackler's line to the ball (`body_diff > M_PI*0.5`): side-on is
+/// still facing away.
+#[test]
+fn a_victim_side_on_to_the_tackler_is_charged_from_behind() {
+    let (_, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 90.0, 0.0, true);
+    assert_eq!(calls, ["foul_charge_l", "yellow_card_l_7"]);
+    let (_, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 91.0, 0.0, true);
+    assert_eq!(calls, ["foul_charge_l"]);
+    let (_, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), -90.0, 0.0, true);
+    assert_eq!(calls, ["foul_charge_l", "yellow_card_l_7"]);
+}
+
+/// `red_card_probability` (0 by default): a seen intentional charge from
+/// behind is then a straight red card (FoulRef::callRedCard: the foul,
+/// then Stadium::redCard, no yellow first), and, as checkFoul has it, a
+/// seen plain-tackle charge a yellow one.
+#[test]
+fn red_card_probability_turns_the_charge_into_a_red_card() {
+    let (w, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 0.0, 1.0, true);
+    assert_eq!(calls, ["foul_charge_l", "red_card_l_7"]);
+    let p = w.player(pid(L, 7));
+    assert!(p.red_card && !p.yellow_card && !p.enabled);
+    let (w, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 0.0, 1.0, false);
+    assert_eq!(calls, ["foul_charge_l", "yellow_card_l_7"]);
+    assert!(w.player(pid(L, 7)).yellow_card);
+    // By default a plain tackle's charge is a foul without a card.
+    let (w, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 0.0, 0.0, false);
+    assert_eq!(calls, ["foul_charge_l"]);
+    assert!(!w.player(pid(L, 7)).yellow_card);
+}
