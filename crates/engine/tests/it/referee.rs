@@ -2,7 +2,7 @@
 //! in constructed situations.
 
 use crate::support::*;
-use goalmine_core::{BodyCommand, ClientCommand, PlayMode, Profile, Vec2};
+use goalmine_core::{BodyCommand, ClientCommand, PlayMode, Profile, Side, Vec2};
 use goalmine_engine::{step, trainer, Event, Recorder, RefereeCall, World};
 
 fn ball_only(profile: Profile, ball: Vec2, vel: Vec2) -> World {
@@ -503,4 +503,82 @@ fn red_card_probability_turns_the_charge_into_a_red_card() {
     let (w, calls) = intentional_foul_on(Vec2::new(0.7, 0.0), 0.0, 0.0, false);
     assert_eq!(calls, ["foul_charge_l"]);
     assert!(!w.player(pid(L, 7)).yellow_card);
+}
+
+/// One intentional foul of the real rcssserver 19 logs in
+/// shared/data/real-logs/rcssserver-19 (M1 = 20261213191635-HELIOS_A_3-vs-HELIOS_B_3,
+/// M2 = 20261213192515-HELIOS_A_4-vs-HELIOS_B_3, M3 = 20261213193329-HELIOS_A_1_2-vs-HELIOS_B_1_4,
+/// M4 = 20261213193738-HELIOS_A_7-vs-HELIOS_B_1): the rcl's `(tackle P on)`
+/// and `foul_charge_*` of cycle `time`, the tackler's, the kickable
+/// victim's and the ball's positions and the victim's body (deg) from the
+/// rcg's show of that cycle, whether the victim's dash came in that cycle
+/// before the tackle or in the cycle before (rcl), and whether the rcl has
+/// a `yellow_card_*` with the foul.
+struct Foul {
+    log: &'static str,
+    time: u32,
+    tackler: (Side, u8),
+    at: (f64, f64),
+    victim: (Side, u8),
+    victim_at: (f64, f64),
+    victim_body: f64,
+    ball: (f64, f64),
+    dashed: bool,
+    dashed_before: bool,
+    yellow: bool,
+}
+
+const M1: &str = "M1";
+const M2: &str = "M2";
+const M3: &str = "M3";
+const M4: &str = "M4";
+
+/// Every one of the 44 foul_charge calls of the four real helios-base
+/// matches in which the victim had dashed (the 24 below; in the other 20
+/// it had not, and none has a card): the engine's referee gives the card
+/// exactly where rcssserver gave it (5 yellows), and only the foul elsewhere.
+#[test]
+fn the_real_servers_intentional_fouls_get_the_same_cards() {
+    let fouls = [
+    Foul { log: M1, time: 309, tackler: (R, 11), at: (-51.0085, -18.94), victim: (L, 4), victim_at: (-50.3126, -17.7436), victim_body: -156.036, ball: (-50.8308, -17.7392), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 580, tackler: (R, 10), at: (-15.8153, -31.5147), victim: (L, 4), victim_at: (-16.9899, -31.1109), victim_body: -62.021, ball: (-16.9604, -31.5556), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 2637, tackler: (L, 5), at: (-24.2911, 30.9681), victim: (R, 9), victim_at: (-23.5007, 31.9726), victim_body: 166.201, ball: (-24.6209, 32.1929), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 3066, tackler: (L, 4), at: (-20.6362, -30.1324), victim: (R, 10), victim_at: (-19.4429, -31.4912), victim_body: -178.073, ball: (-20.4868, -31.507), dashed: true, dashed_before: false, yellow: false },
+    Foul { log: M1, time: 3503, tackler: (R, 6), at: (26.3517, -0.7875), victim: (L, 11), victim_at: (27.3333, -0.2017), victim_body: 36.931, ball: (27.7141, -0.1448), dashed: false, dashed_before: true, yellow: true },
+    Foul { log: M1, time: 3630, tackler: (L, 11), at: (-4.4593, -2.7012), victim: (R, 11), victim_at: (-3.6524, -1.5334), victim_body: 138.577, ball: (-4.353, -1.3086), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 4220, tackler: (R, 11), at: (-13.3011, -15.5251), victim: (L, 2), victim_at: (-14.1992, -15.3964), victim_body: -26.524, ball: (-14.0166, -16.3624), dashed: true, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 4264, tackler: (R, 5), at: (9.735, -27.9254), victim: (L, 9), victim_at: (8.6712, -29.6397), victim_body: 9.515, ball: (9.4983, -29.3484), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M1, time: 4361, tackler: (L, 6), at: (-14.8941, -15.6562), victim: (R, 11), victim_at: (-15.0863, -16.7881), victim_body: -139.053, ball: (-15.3335, -17.0832), dashed: false, dashed_before: true, yellow: true },
+    Foul { log: M2, time: 773, tackler: (L, 6), at: (-23.9, -1.7049), victim: (R, 11), victim_at: (-22.5979, -2.1823), victim_body: -134.149, ball: (-23.4493, -2.8336), dashed: true, dashed_before: true, yellow: false },
+    Foul { log: M2, time: 1309, tackler: (R, 6), at: (17.9451, 16.0747), victim: (L, 11), victim_at: (17.3397, 15.837), victim_body: -37.578, ball: (17.7872, 15.0254), dashed: false, dashed_before: true, yellow: true },
+    Foul { log: M2, time: 3443, tackler: (L, 4), at: (-10.4971, -27.2118), victim: (R, 10), victim_at: (-8.7724, -27.2611), victim_body: 167.748, ball: (-9.3946, -27.3677), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M2, time: 3839, tackler: (L, 6), at: (-4.3658, -7.5861), victim: (R, 11), victim_at: (-4.5157, -8.9419), victim_body: 134.408, ball: (-5.2818, -8.2335), dashed: true, dashed_before: true, yellow: false },
+    Foul { log: M2, time: 4298, tackler: (R, 3), at: (14.2156, -18.1103), victim: (L, 9), victim_at: (12.3333, -18.8171), victim_body: 1.59, ball: (13.144, -18.9112), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M2, time: 5211, tackler: (R, 5), at: (14.8108, -30.2502), victim: (L, 9), victim_at: (14.4679, -30.7859), victim_body: -87.705, ball: (14.5646, -31.421), dashed: false, dashed_before: true, yellow: true },
+    Foul { log: M3, time: 488, tackler: (R, 5), at: (-1.1797, -23.946), victim: (L, 9), victim_at: (-2.5238, -25.0126), victim_body: -31.238, ball: (-2.1389, -25.0075), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M3, time: 2105, tackler: (R, 3), at: (32.4211, -4.4884), victim: (L, 11), victim_at: (30.2734, -4.338), victim_body: 15.106, ball: (30.9052, -4.2808), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M3, time: 2534, tackler: (L, 2), at: (-18.5568, -13.9838), victim: (R, 11), victim_at: (-16.8292, -14.1124), victim_body: -148.717, ball: (-17.1549, -14.5684), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M4, time: 46, tackler: (L, 11), at: (4.888, -1.7126), victim: (R, 6), victim_at: (6.5905, -1.9082), victim_body: -140.291, ball: (6.1548, -2.4997), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M4, time: 2412, tackler: (L, 4), at: (-30.1905, -25.7966), victim: (R, 10), victim_at: (-29.1858, -27.8093), victim_body: -156.334, ball: (-29.9857, -27.3321), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M4, time: 2550, tackler: (R, 10), at: (-51.6037, -6.3108), victim: (L, 4), victim_at: (-51.568, -5.4024), victim_body: 177.351, ball: (-52.4421, -5.3367), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M4, time: 2717, tackler: (L, 11), at: (44.9595, -12.0451), victim: (R, 5), victim_at: (44.7398, -12.6034), victim_body: 157.197, ball: (43.8074, -12.261), dashed: false, dashed_before: true, yellow: true },
+    Foul { log: M4, time: 4031, tackler: (L, 5), at: (-31.6178, 22.0332), victim: (R, 11), victim_at: (-29.5497, 21.7824), victim_body: 160.355, ball: (-30.1357, 21.81), dashed: false, dashed_before: true, yellow: false },
+    Foul { log: M4, time: 5233, tackler: (R, 11), at: (-50.3676, -9.8226), victim: (L, 1), victim_at: (-50.2986, -8.6687), victim_body: -70.257, ball: (-49.3001, -9.0597), dashed: false, dashed_before: true, yellow: false },
+    ];
+    for f in &fouls {
+        let t = pid(f.tackler.0, f.tackler.1);
+        let v = pid(f.victim.0, f.victim.1);
+        let mut w = world_with(quiet(Profile::v19()), &[(t, Vec2::new(f.at.0, f.at.1), 0.0), (v, Vec2::new(f.victim_at.0, f.victim_at.1), f.victim_body)]);
+        // rcl: the foul was seen.
+        w.player_types[0].foul_detect_probability = 1.0;
+        trainer::place_ball(&mut w, Vec2::new(f.ball.0, f.ball.1), Vec2::ZERO);
+        w.player_mut(v).dashed = f.dashed;
+        w.player_mut(v).dashed_before = f.dashed_before;
+        let mut rec = Recorder::default();
+        goalmine_engine::referee::foul::judge_tackle(&mut w, t.index(), true, &[v.index()], &mut rec);
+        let calls = calls_of(&rec);
+        let card = format!("yellow_card_{}_{}", t.side.letter(), t.unum);
+        let want: Vec<String> = std::iter::once(format!("foul_charge_{}", t.side.letter())).chain(f.yellow.then_some(card)).collect();
+        assert_eq!(calls, want, "{} cycle {}", f.log, f.time);
+    }
 }
