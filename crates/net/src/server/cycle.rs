@@ -287,7 +287,13 @@ fn sense(st: &mut Stadium, think: bool) {
 fn sense_untimed(st: &mut Stadium, think: bool) {
     // The players' part of fullstate is the same for every receiver: built once.
     let mut cache: [Option<Vec<u8>>; 2] = [None, None];
+    // The left team's batches go out on a second thread while the right
+    // team's are built and sent here (see `sender`).
+    st.defer_batches();
     for i in 0..22 {
+        if i == 11 {
+            st.hand_over_deferred();
+        }
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
             continue;
         }
@@ -318,6 +324,7 @@ fn sense_untimed(st: &mut Stadium, think: bool) {
         }
         st.flush_batch();
     }
+    st.send_deferred();
     for (k, c) in cache.into_iter().enumerate() {
         if let Some(b) = c {
             st.fullstate_players[k] = b;

@@ -22,6 +22,7 @@ pub mod monitor;
 pub mod params;
 pub mod player;
 pub mod see;
+mod sender;
 pub mod socket;
 mod staff;
 mod stadium;

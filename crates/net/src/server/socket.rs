@@ -46,41 +46,7 @@ impl ClientSocket {
     /// Sends every message of `outbox`, in order, with as few sendmmsg
     /// calls as it takes (one, mostly). An error means the client is gone.
     pub fn send_all(&self, outbox: &Outbox) -> io::Result<()> {
-        const CHUNK: usize = 16;
-        let mut next = 0;
-        let mut tries = 0;
-        while next < outbox.ends.len() {
-            let upto = (next + CHUNK).min(outbox.ends.len());
-            let mut iovs = [libc::iovec { iov_base: std::ptr::null_mut(), iov_len: 0 }; CHUNK];
-            for (iov, k) in iovs.iter_mut().zip(next..upto) {
-                let start = if k == 0 { 0 } else { outbox.ends[k - 1] };
-                let msg = &outbox.bytes[start..outbox.ends[k]];
-                *iov = libc::iovec { iov_base: msg.as_ptr() as *mut libc::c_void, iov_len: msg.len() };
-            }
-            // SAFETY: an all-zero mmsghdr is a valid empty one (no address: the socket is connected).
-            let mut hdrs: [libc::mmsghdr; CHUNK] = unsafe { std::mem::zeroed() };
-            for (h, iov) in hdrs.iter_mut().zip(iovs.iter_mut()) {
-                h.msg_hdr.msg_iov = iov;
-                h.msg_hdr.msg_iovlen = 1;
-            }
-            // SAFETY: the first `upto - next` headers each point to one iovec over live bytes of `outbox`.
-            let sent = unsafe { libc::sendmmsg(self.socket.as_raw_fd(), hdrs.as_mut_ptr(), (upto - next) as libc::c_uint, 0) };
-            if sent > 0 {
-                next += sent as usize;
-                continue;
-            }
-            let e = io::Error::last_os_error();
-            match e.kind() {
-                io::ErrorKind::Interrupted => {}
-                // A full socket buffer: wait a moment rather than lose a message.
-                io::ErrorKind::WouldBlock if tries < 100 => {
-                    tries += 1;
-                    std::thread::sleep(std::time::Duration::from_micros(50));
-                }
-                _ => return Err(e),
-            }
-        }
-        Ok(())
+        send_outbox(self.socket.as_raw_fd(), outbox)
     }
 
     /// The next pending datagram (`Ok(None)` when there is none).
@@ -118,6 +84,46 @@ impl Outbox {
         self.bytes.clear();
         self.ends.clear();
     }
+}
+
+/// [`ClientSocket::send_all`] on a descriptor: what the sensors' second
+/// thread ([`super::sender`]) is given, the socket staying with its slot.
+pub fn send_outbox(fd: RawFd, outbox: &Outbox) -> io::Result<()> {
+    const CHUNK: usize = 16;
+    let mut next = 0;
+    let mut tries = 0;
+    while next < outbox.ends.len() {
+        let upto = (next + CHUNK).min(outbox.ends.len());
+        let mut iovs = [libc::iovec { iov_base: std::ptr::null_mut(), iov_len: 0 }; CHUNK];
+        for (iov, k) in iovs.iter_mut().zip(next..upto) {
+            let start = if k == 0 { 0 } else { outbox.ends[k - 1] };
+            let msg = &outbox.bytes[start..outbox.ends[k]];
+            *iov = libc::iovec { iov_base: msg.as_ptr() as *mut libc::c_void, iov_len: msg.len() };
+        }
+        // SAFETY: an all-zero mmsghdr is a valid empty one (no address: the socket is connected).
+        let mut hdrs: [libc::mmsghdr; CHUNK] = unsafe { std::mem::zeroed() };
+        for (h, iov) in hdrs.iter_mut().zip(iovs.iter_mut()) {
+            h.msg_hdr.msg_iov = iov;
+            h.msg_hdr.msg_iovlen = 1;
+        }
+        // SAFETY: the first `upto - next` headers each point to one iovec over live bytes of `outbox`.
+        let sent = unsafe { libc::sendmmsg(fd, hdrs.as_mut_ptr(), (upto - next) as libc::c_uint, 0) };
+        if sent > 0 {
+            next += sent as usize;
+            continue;
+        }
+        let e = io::Error::last_os_error();
+        match e.kind() {
+            io::ErrorKind::Interrupted => {}
+            // A full socket buffer: wait a moment rather than lose a message.
+            io::ErrorKind::WouldBlock if tries < 100 => {
+                tries += 1;
+                std::thread::sleep(std::time::Duration::from_micros(50));
+            }
+            _ => return Err(e),
+        }
+    }
+    Ok(())
 }
 
 /// One well-known port.

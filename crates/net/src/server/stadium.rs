@@ -58,6 +58,13 @@ pub(crate) struct Stadium {
     /// that player and its messages so far.
     outbox: Outbox,
     outbox_for: Option<usize>,
+    /// While the sensors are sent ([`Stadium::defer_batches`]): the
+    /// players' finished batches, not sent yet; emptied outboxes for reuse;
+    /// the second thread that sends one team's.
+    deferring: bool,
+    deferred: Vec<super::sender::Batch>,
+    spare: Vec<Outbox>,
+    sender: Option<super::sender::SenderThread>,
     /// Synch mode: the player whose `(done)` completed the last cycle.
     pub last_done: Option<usize>,
     /// recvmmsg's buffers for the players' sockets.
@@ -181,6 +188,10 @@ impl Stadium {
             pollfds: Vec::new(),
             outbox: Outbox::default(),
             outbox_for: None,
+            deferring: false,
+            deferred: Vec::new(),
+            spare: Vec::new(),
+            sender: None,
             recv_batch: None,
             last_done: None,
             replies: Vec::new(),
@@ -289,9 +300,19 @@ impl Stadium {
         self.outbox_for = Some(i);
     }
 
-    /// Sends the batched messages; a failure (the client is gone) drops the player.
+    /// Sends the batched messages; a failure (the client is gone) drops the
+    /// player. While deferring, the batch waits for [`Stadium::hand_over_deferred`]
+    /// or [`Stadium::send_deferred`].
     pub fn flush_batch(&mut self) {
         let Some(i) = self.outbox_for.take() else { return };
+        if self.deferring {
+            if let Some(fd) = self.slots[i].socket.as_ref().map(ClientSocket::fd).filter(|_| !self.outbox.is_empty()) {
+                let outbox = std::mem::replace(&mut self.outbox, self.spare.pop().unwrap_or_default());
+                self.deferred.push((i, fd, outbox));
+            }
+            self.outbox.clear();
+            return;
+        }
         if !self.outbox.is_empty() {
             if let Some(sock) = self.slots[i].socket.as_ref() {
                 if sock.send_all(&self.outbox).is_err() {
@@ -300,6 +321,65 @@ impl Stadium {
             }
         }
         self.outbox.clear();
+    }
+
+    /// From now on finished batches wait ([`Stadium::flush_batch`]) until
+    /// handed to the second thread or sent by [`Stadium::send_deferred`],
+    /// which ends the deferring.
+    pub fn defer_batches(&mut self) {
+        self.flush_batch();
+        self.deferring = true;
+    }
+
+    /// The batches deferred so far go out on the second thread (started
+    /// here the first time) while this one goes on, sending the next ones
+    /// as they are built; with no thread (it could not start) they wait
+    /// for [`Stadium::send_deferred`].
+    pub fn hand_over_deferred(&mut self) {
+        self.flush_batch();
+        if self.deferred.is_empty() || self.sender.as_ref().is_some_and(|s| s.busy()) {
+            return;
+        }
+        if self.sender.is_none() {
+            self.sender = super::sender::SenderThread::start().ok();
+        }
+        let Some(sender) = self.sender.as_mut() else { return };
+        match sender.hand_over(std::mem::take(&mut self.deferred)) {
+            // The rest goes out as it is built, alongside the thread's.
+            Ok(()) => self.deferring = false,
+            Err(back) => {
+                self.deferred = back;
+                self.sender = None;
+            }
+        }
+    }
+
+    /// Sends the batches still deferred on this thread, waits for the
+    /// second thread's, drops the players whose send failed, and ends the
+    /// deferring. Nothing else is sent (and no socket closed) before this.
+    pub fn send_deferred(&mut self) {
+        self.flush_batch();
+        self.deferring = false;
+        let mut failed = Vec::new();
+        for (i, fd, outbox) in self.deferred.drain(..) {
+            if super::socket::send_outbox(fd, &outbox).is_err() {
+                failed.push(i);
+            }
+            self.spare.push(outbox);
+        }
+        if let Some((batches, more)) = self.sender.as_mut().and_then(|s| s.wait()) {
+            failed.extend(more);
+            let mut batches = batches;
+            self.spare.extend(batches.drain(..).map(|(_, _, o)| o));
+            // The emptied list is the next handover's.
+            self.deferred = batches;
+        }
+        for o in &mut self.spare {
+            o.clear();
+        }
+        for i in failed {
+            self.drop_player(i);
+        }
     }
 
     /// Sends the message in `self.msg` to player `i`.
