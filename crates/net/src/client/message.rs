@@ -123,6 +123,9 @@ pub fn parse_message(bytes: &[u8]) -> Result<ServerMessage, MessageError> {
             return Ok(ServerMessage::See { time });
         }
     }
+    if text == b"(think)" {
+        return Ok(ServerMessage::Think);
+    }
     if let Some(sb) = text.strip_prefix(b"(sense_body ").and_then(sense_body_fast) {
         return Ok(ServerMessage::SenseBody(sb));
     }

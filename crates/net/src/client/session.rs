@@ -469,7 +469,9 @@ impl<'a> Game<'a> {
                 text.push_str("(done)");
             }
             if !text.is_empty() {
-                send(&s.socket, &text, s.id.unum)?;
+                // NUL-terminated in place: no copy per datagram.
+                text.push('\0');
+                s.socket.send(text.as_bytes()).map_err(socket_err(s.id.unum))?;
             }
             s.fresh = false;
             s.think = false;
