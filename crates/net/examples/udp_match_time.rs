@@ -45,6 +45,17 @@ fn main() {
         if !(m.server.finished && m.server.missed_cycles == 0 && m.teams.iter().all(|t| t.finished)) {
             println!("seed {seed}: server finished {} missed {} teams finished {:?}", m.server.finished, m.server.missed_cycles, m.teams.iter().map(|t| t.finished).collect::<Vec<_>>());
         }
+        let t = m.server.timing;
+        let us = |d: std::time::Duration| 1e6 * d.as_secs_f64() / m.server.steps as f64;
+        println!(
+            "seed {seed}: per step: server thread {:.0} us CPU (step {:.0}, sensors {:.0}, receive {:.0} us wall), teams {:.0} + {:.0} us CPU",
+            1e6 * m.thread_cpu[0] / m.server.steps as f64,
+            us(t.step),
+            us(t.sense),
+            us(t.receive),
+            1e6 * m.thread_cpu[1] / m.server.steps as f64,
+            1e6 * m.thread_cpu[2] / m.server.steps as f64,
+        );
         let (w, c) = (Instant::now(), cpu_seconds());
         let cfg = MatchConfig::new(Profile::v19(), seed).with_cycles(cycles).unwrap();
         let r = play_preset_match(&cfg, &mid, &mid, &mut ()).unwrap();

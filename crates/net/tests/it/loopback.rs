@@ -18,6 +18,20 @@ pub struct UdpMatch {
     pub server: ServeReport,
     /// [left, right].
     pub teams: [ConnectReport; 2],
+    /// CPU seconds (user + system) of the server's thread and the two
+    /// teams' threads [server, left, right]. Only the timing example reads
+    /// it (the tests and the bench share this file).
+    #[allow(dead_code)]
+    pub thread_cpu: [f64; 3],
+}
+
+/// The calling thread's CPU time so far (user + system, getrusage).
+pub fn thread_cpu_seconds() -> f64 {
+    // SAFETY: getrusage fills the struct it is given.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_THREAD, &mut u) };
+    let t = |v: libc::timeval| v.tv_sec as f64 + v.tv_usec as f64 * 1e-6;
+    t(u.ru_utime) + t(u.ru_stime)
 }
 
 /// One match over UDP: the server on free loopback ports with its world
@@ -40,20 +54,21 @@ pub fn udp_match(seed: u64, cycles: u32, log_dir: Option<&Path>) -> UdpMatch {
     serve.log_start_unix_secs = Some(LOG_START);
     let server = Server::bind(serve).unwrap();
     let port = server.ports().player.port();
-    let server = std::thread::spawn(move || server.run().unwrap());
+    let server = std::thread::spawn(move || (server.run().unwrap(), thread_cpu_seconds()));
     let team = |name: &str, connected: Option<mpsc::Sender<()>>| {
         let mid = preset("mid").unwrap();
         let mut opts = ConnectOptions::new("127.0.0.1", port, name);
         opts.silence_timeout = Duration::from_secs(30);
         move || {
-            connect_team(&opts, |side| {
+            let report = connect_team(&opts, |side| {
                 // Called once every player is in: the other team may come.
                 if let Some(tx) = connected {
                     let _ = tx.send(());
                 }
                 Team::new(side, &mid, if side.index() == 0 { seeds.left } else { seeds.right })
             })
-            .unwrap()
+            .unwrap();
+            (report, thread_cpu_seconds())
         }
     };
     // The first team to connect plays on the left, so the right waits for it.
@@ -61,6 +76,7 @@ pub fn udp_match(seed: u64, cycles: u32, log_dir: Option<&Path>) -> UdpMatch {
     let left = std::thread::spawn(team("mid", Some(tx)));
     rx.recv_timeout(Duration::from_secs(20)).unwrap();
     let right = std::thread::spawn(team("mid-2", None));
-    let teams = [left.join().unwrap(), right.join().unwrap()];
-    UdpMatch { server: server.join().unwrap(), teams }
+    let ((left, left_cpu), (right, right_cpu)) = (left.join().unwrap(), right.join().unwrap());
+    let (server, server_cpu) = server.join().unwrap();
+    UdpMatch { server, teams: [left, right], thread_cpu: [server_cpu, left_cpu, right_cpu] }
 }
