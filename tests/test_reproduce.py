@@ -179,6 +179,10 @@ def test_reproduce_tiny_run_writes_the_report(tmp_path: Path) -> None:
     assert res.matches == 8
     assert {r["model"] for r in res.evaluation} >= {"paper-mlp", "kok-lda", "logreg", "gbm"}
     assert res.best_learner in {"kok-lda", "logreg", "gbm"}
+    # The paper's MLP has one input per variable the analysis kept, raw and derived (the paper's
+    # 22 inputs were its kept variables, new ones included), and never `time`.
+    mlp_doc = json.loads((tmp_path / "r" / "models" / "paper-mlp.json").read_text())
+    assert mlp_doc["features"] == [f for f in res.selected if f != "time"]
     assert any(s.startswith("(a) tournament") for s in steps) and any(s.startswith("(c)") for s in steps)
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     assert summary["config"]["seed"] == 0 and summary["shots"] == res.shots

@@ -157,11 +157,13 @@ def _models(shots_path: Path, selected: list[str], cfg: ReproduceConfig, out: Pa
     from goalmine.models._data import SELECTION_DROPS
 
     shot_data = read_shots(shots_path)
-    # The paper's MLP: its own variables that the univariate analysis kept (its 25 -> 22), without time.
-    paper_kept = [f for f in shot_data.paper_features if f in selected and f not in SELECTION_DROPS]
-    if not paper_kept:
-        paper_kept = [f for f in shot_data.paper_features if f not in SELECTION_DROPS]
-    plan = [("paper-mlp", ",".join(paper_kept)), ("kok-lda", "kok"), ("logreg", "all"), ("gbm", "all")]
+    # The paper's MLP takes the variables its univariate analysis kept (its 25 -> 22), raw and
+    # derived alike: the paper builds "new variables ... with stronger semantics" from the raw
+    # ones, drops the raw ones they beat, and feeds the 22 survivors to the 22 input nodes. The
+    # analysis here kept `selected`; `time` never enters a model (SELECTION_DROPS).
+    mlp_inputs = [f for f in selected if f not in SELECTION_DROPS] or \
+        [f for f in shot_data.paper_features if f not in SELECTION_DROPS]
+    plan = [("paper-mlp", ",".join(mlp_inputs)), ("kok-lda", "kok"), ("logreg", "all"), ("gbm", "all")]
     advance = progress("(c) training paper MLP, Kok LDA, logreg, GBM", len(plan))
     out.mkdir(parents=True, exist_ok=True)
     paths: dict[str, Path] = {}
