@@ -68,8 +68,13 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
                 }
                 continue;
             }
-            if st.connected() == 0 {
-                // Nobody to wait for: keep to 50 ms a cycle rather than spin.
+            // Nobody to wait for: keep to 50 ms a cycle rather than spin
+            // (rcssserver sleeps only while T <= 0). Not in auto mode's
+            // game_over_wait after time over: rcssserver, with no one to
+            // wait for, runs those cycles at once and quits (at 50 ms each
+            // the 100 cycles after the players' bye took 5 s a match).
+            let game_over = st.config.auto && st.world.play_mode == PlayMode::TimeOver;
+            if st.connected() == 0 && !game_over {
                 idle(st, SYNCH_IDLE, stop)?;
             }
             auto_kick_off(st);
