@@ -88,7 +88,7 @@ impl Outbox {
 
 /// [`ClientSocket::send_all`] on a descriptor: what the sensors' second
 /// thread ([`super::sender`]) is given, the socket staying with its slot.
-pub fn send_outbox(fd: RawFd, outbox: &Outbox) -> io::Result<()> {
+pub(crate) fn send_outbox(fd: RawFd, outbox: &Outbox) -> io::Result<()> {
     const CHUNK: usize = 16;
     let mut next = 0;
     let mut tries = 0;
