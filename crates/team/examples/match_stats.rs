@@ -31,6 +31,8 @@ struct Stats {
     /// Tackle commands per side, and those that won the ball.
     tackles: [u32; 2],
     tackles_won: [u32; 2],
+    /// Of them, intentional fouls (`(tackle DIR on)` at a player who controls the ball).
+    tackle_fouls: [u32; 2],
     ball_y: f64,
     /// Kicks in play by where the ball was, in the kicker's own coordinates:
     /// x 17.5-25-32-38-44-52.5 by |y| 0-5-10-15-20-25-30-40 (env HEAT=1 prints it).
@@ -49,8 +51,9 @@ impl EventSink for Stats {
         }
         match *e {
             Event::Goal { side } => self.goals[side.index()] += 1,
-            Event::Tackle { player, success, .. } => {
+            Event::Tackle { player, success, foul } => {
                 self.tackles[player.side.index()] += 1;
+                self.tackle_fouls[player.side.index()] += u32::from(foul);
                 self.tackles_won[player.side.index()] += u32::from(success);
             }
             Event::Catch { player, success: true, .. } => self.catches[player.side.index()] += 1,
@@ -257,6 +260,7 @@ fn main() {
             total.catches[i] += stats.catches[i];
             tackles[i] += stats.tackles[i];
             total.tackles_won[i] += stats.tackles_won[i];
+            total.tackle_fouls[i] += stats.tackle_fouls[i];
             shots[i] += s[i];
         }
         for k in &found.fates {
@@ -320,11 +324,12 @@ fn main() {
         .collect();
     println!("intents' goal rate by distance: {}", rates.join(", "));
     println!(
-        "tackles/match {:.1} ({:.1}-{:.1}), won {:.1}",
+        "tackles/match {:.1} ({:.1}-{:.1}), won {:.1}, intentional fouls {:.1}",
         f64::from(tackles[0] + tackles[1]) / nf,
         f64::from(tackles[0]) / nf,
         f64::from(tackles[1]) / nf,
-        f64::from(total.tackles_won[0] + total.tackles_won[1]) / nf
+        f64::from(total.tackles_won[0] + total.tackles_won[1]) / nf,
+        f64::from(total.tackle_fouls[0] + total.tackle_fouls[1]) / nf
     );
     let medians: Vec<String> = near_goal_y
         .iter_mut()

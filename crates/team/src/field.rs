@@ -58,6 +58,19 @@ const WING_Y: f64 = 14.0;
 /// (the cut-back zone by the byline).
 const BYLINE_ZONE_X: f64 = 42.0;
 
+/// Distance (m) of the nearest opponent within which the carrier gives the
+/// ball away with its best safe pass rather than dribble: a tackle reaches
+/// 2 m ahead of the tackler (>= 0.8 success within 1.5 m) and a presser
+/// closes about 1 m a cycle, so at 3 m the next cycle may be a tackle. Real
+/// carriers release it so: in the shared helios-base logs an opponent is
+/// within 3 m of the ball in 13 % of the cycles a player has it within
+/// 1.1 m (ours 38 % with a 2 m release), and tackles number ~40 a match, ours ~70.
+const RELEASE_PRESS: f64 = 3.0;
+
+/// Distance (m) of the nearest opponent within which a carrier hemmed in
+/// (no clear dribble) takes a pass at a risk rather than keep the ball.
+const RISKY_PRESS: f64 = 3.5;
+
 /// Attackers are marked man to man only this close to our goal (x, own
 /// coordinates: the last 22.5 m); farther out the defence holds its zones
 /// and presses the ball, as real defences do.
@@ -234,7 +247,7 @@ impl Team {
         let ball = self.sit.ball;
         let danger = ball.x < -30.0 && ball.y.abs() < 25.0;
         if let Some(p) = pass {
-            if p.score > dribble_score || press < 2.0 || (danger && press < 5.0) {
+            if p.score > dribble_score || press < RELEASE_PRESS || (danger && press < 5.0) {
                 self.stats.passes += 1;
                 return self.kick_cmd(obs, k, p.target, p.speed, rules.allow_two, true).map(|c| c.0);
             }
@@ -244,7 +257,7 @@ impl Team {
         if press < 2.5 && (danger || (clearance < 2.0 && ball.x < 0.0)) {
             return self.clear(obs, k);
         }
-        if press < 2.5 && clearance < 2.0 {
+        if press < RISKY_PRESS && clearance < 2.0 {
             let risky = PassRules { margin: self.skill.pass_margin - 1.5, ..rules };
             if let Some(p) = self.best_pass(obs, k, risky) {
                 self.stats.passes += 1;
