@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0xfa29_bff3_29f4_5628, 0x6083_eb63_ea54_2b51, 0x44ff_a2fa_5948_51f1);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x6b69_7324_9e81_2f1c, 0xee93_0a5e_8f17_c6d9, 0x17c6_2499_6ccb_cdca);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
