@@ -64,3 +64,53 @@ fn a_carrier_dribbles_round_a_defender_in_its_way_and_keeps_the_ball() {
     let own_kicks = first_other.unwrap_or(touches.0.len());
     assert!(own_kicks >= 2, "the carrier kicked the ball {own_kicks} time(s) before {:?} got it", touches.0.get(own_kicks));
 }
+
+#[test]
+fn a_carrier_pressed_within_3_m_passes_before_the_tackle_reaches_it() {
+    // A defender 2.8 m in front closes about 1 m a cycle and its tackle
+    // reaches 2 m ahead of it (>= 0.8 success within 1.5 m), so it tackles
+    // next cycle or the one after. The carrier has room to dribble sideways
+    // but a free mate 11 m back: it gives the ball to the mate, as real
+    // carriers do (helios-base's have an opponent within 3 m in 13 % of
+    // their cycles on the ball), and the mate is the next to touch it.
+    let carrier = pid(L, 7);
+    let mate = pid(L, 6);
+    let defender = pid(R, 8);
+    let mut w = world_with(
+        quiet(Profile::v19()),
+        &[
+            (carrier, Vec2::new(0.0, 0.0), 0.0),
+            (mate, Vec2::new(-8.0, -8.0), 45.0),
+            (defender, Vec2::new(2.8, 0.0), 180.0),
+            (pid(R, 1), Vec2::new(51.0, 0.0), 180.0),
+        ],
+    );
+    goalmine_engine::trainer::place_ball(&mut w, Vec2::new(0.5, 0.0), Vec2::ZERO);
+    let (mut left, mut right) = (Team::new(L, &preset("elite").unwrap(), 1), Team::new(R, &preset("elite").unwrap(), 2));
+    let mut frame = Frame::empty();
+    let mut touches = Touches::default();
+    let mut first_kick = None;
+    for _ in 0..25 {
+        w.write_frame(&mut frame);
+        let mut commands = [goalmine_core::ClientCommand::NONE; 22];
+        for (i, c) in commands.iter_mut().enumerate() {
+            if w.players[i].enabled {
+                let me = goalmine_core::PlayerId::from_index(i);
+                let obs = goalmine_engine::Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
+                *c = if me.side == L { left.act(&obs) } else { right.act(&obs) };
+            }
+        }
+        let before = touches.0.len();
+        goalmine_engine::step(&mut w, &commands, &mut touches);
+        if first_kick.is_none() && touches.0[before..].iter().any(|t| t.1 == carrier) {
+            first_kick = Some(w.ball.vel);
+        }
+    }
+    let v = first_kick.expect("the carrier kicks the ball");
+    // Towards the mate (-8, -8) from the ball (0.5, 0): within 25 deg.
+    let to_mate = Vec2::new(-8.5, -8.0);
+    let cos = v.dot(to_mate) / (v.norm() * to_mate.norm());
+    assert!(cos > 25f64.to_radians().cos(), "the carrier's first kick is not the pass to the mate: ball velocity {v:?}");
+    let first_other = touches.0.iter().find(|t| t.1 != carrier).map(|t| t.1);
+    assert_eq!(first_other, Some(mate), "the next to touch the ball after the carrier: {:?}", touches.0);
+}

@@ -15,7 +15,7 @@ fn mid_pair(seed: u64) -> (Team, Team) {
 fn full_mid_vs_mid_matches_look_like_soccer() {
     // Six matches with fixed seeds. Real HELIOS matches have 6.5 goals, ~17
     // shots, ~5 catches and ~40 tackles; mid vs mid over 100 matches has
-    // 4.1 goals, 12.2 shots, 7.6 catches and 62 tackles (BENCHMARKS.md, "The merged teams").
+    // 3.6 goals, 11.1 shots, 7.3 catches and 56 tackles (BENCHMARKS.md, "Releasing the ball under pressure").
     let (mut goals, mut shots, mut catches, mut kick_ins, mut goal_kicks, mut corners) = (0, 0, 0, 0, 0, 0);
     let mut tackles = 0;
     let mut longest = 0;
