@@ -110,7 +110,7 @@ fn a_carrier_pressed_within_3_m_passes_before_the_tackle_reaches_it() {
     // Towards the mate (-8, -8) from the ball (0.5, 0): within 25 deg.
     let to_mate = Vec2::new(-8.5, -8.0);
     let cos = v.dot(to_mate) / (v.norm() * to_mate.norm());
-    assert!(cos > 25f64.to_radians().cos(), "the carrier's first kick is not the pass to the mate: ball velocity {v:?}");
+    assert!(cos > goalmine_core::math::cos(25f64.to_radians()), "the carrier's first kick is not the pass to the mate: ball velocity {v:?}");
     let first_other = touches.0.iter().find(|t| t.1 != carrier).map(|t| t.1);
     assert_eq!(first_other, Some(mate), "the next to touch the ball after the carrier: {:?}", touches.0);
 }
