@@ -68,8 +68,13 @@ fn run_loop(st: &mut Stadium, stop: &dyn Fn() -> bool) -> Result<(), ServeError>
                 }
                 continue;
             }
-            if st.connected() == 0 {
-                // Nobody to wait for: keep to 50 ms a cycle rather than spin.
+            // Nobody to wait for: keep to 50 ms a cycle rather than spin
+            // (rcssserver sleeps only while T <= 0). Not in auto mode's
+            // game_over_wait after time over: rcssserver, with no one to
+            // wait for, runs those cycles at once and quits (at 50 ms each
+            // the 100 cycles after the players' bye took 5 s a match).
+            let game_over = st.config.auto && st.world.play_mode == PlayMode::TimeOver;
+            if st.connected() == 0 && !game_over {
                 idle(st, SYNCH_IDLE, stop)?;
             }
             auto_kick_off(st);
@@ -287,7 +292,13 @@ fn sense(st: &mut Stadium, think: bool) {
 fn sense_untimed(st: &mut Stadium, think: bool) {
     // The players' part of fullstate is the same for every receiver: built once.
     let mut cache: [Option<Vec<u8>>; 2] = [None, None];
+    // The left team's batches go out on a second thread while the right
+    // team's are built and sent here (see `sender`).
+    st.defer_batches();
     for i in 0..22 {
+        if i == 11 {
+            st.hand_over_deferred();
+        }
         if st.slots[i].socket.is_none() || !st.world.players[i].enabled {
             continue;
         }
@@ -318,6 +329,7 @@ fn sense_untimed(st: &mut Stadium, think: bool) {
         }
         st.flush_batch();
     }
+    st.send_deferred();
     for (k, c) in cache.into_iter().enumerate() {
         if let Some(b) = c {
             st.fullstate_players[k] = b;
