@@ -1,6 +1,6 @@
 //! Fouls by tackles (v14+, rcss-physics.md 6.3) and the cards they bring.
 
-use super::Call;
+use super::{placement, Call};
 use crate::events::{Event, EventSink, RefereeCall};
 use crate::world::World;
 use goalmine_core::{normalize_angle, pitch, state, PlayMode, Vec2};
@@ -103,8 +103,12 @@ pub fn judge_tackle(world: &mut World, tackler: usize, intentional: bool, victim
     }
     let offender = world.players[tackler].id;
     let side = offender.side;
-    let at = world.ball.pos;
-    let in_own_area = pitch::in_penalty_area(at, -side.sign(), 0.0);
+    // rcssserver's FoulRef::callFoul puts the ball where the tackler stands (on the
+    // pitch, out of both goal areas and out of the fouled team's penalty area);
+    // a foul in the tackler's own area gives an indirect free kick there.
+    let at = placement::truncate_to_pitch(world.players[tackler].pos);
+    let at = placement::out_of_penalty_area(placement::out_of_goal_area(at, None), Some(side.sign()));
+    let in_own_area = pitch::in_penalty_area(at, -side.sign(), world.profile.server.ball_size);
     let next = if in_own_area { PlayMode::indirect_free_kick(side.opponent()) } else { PlayMode::free_kick(side.opponent()) };
     // The foul first, then the card (FoulRef::callYellowCard / callRedCard:
     // callFoul, then Stadium::yellowCard / redCard; the real rcl has

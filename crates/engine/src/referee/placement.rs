@@ -4,6 +4,46 @@
 use crate::world::World;
 use goalmine_core::{pitch, PlayMode, Side, Vec2};
 
+/// rcssserver's `EPS` (utility.h): how far outside an area the referee puts the ball.
+const EPS: f64 = 1.0e-10;
+
+/// rcssserver's `Referee::truncateToPitch`: the point clamped onto the pitch.
+pub fn truncate_to_pitch(p: Vec2) -> Vec2 {
+    Vec2::new(p.x.clamp(-pitch::HALF_LENGTH, pitch::HALF_LENGTH), p.y.clamp(-pitch::HALF_WIDTH, pitch::HALF_WIDTH))
+}
+
+/// The goals a placement rule looks at: the one at x = `goal_sign` * 52.5, or
+/// both (rcssserver's NEUTRAL side).
+fn goals(goal_sign: Option<f64>) -> impl Iterator<Item = f64> {
+    [-1.0, 1.0].into_iter().filter(move |g| goal_sign.is_none_or(|s| s == *g))
+}
+
+/// rcssserver's `Referee::moveOutOfPenalty`: a point inside a penalty area goes
+/// to the area's front corner on its side of the goal axis (y = 0 counts as the
+/// -y side), just outside: x and y both move.
+pub fn out_of_penalty_area(mut p: Vec2, goal_sign: Option<f64>) -> Vec2 {
+    let front = pitch::HALF_LENGTH - pitch::PENALTY_AREA_LENGTH;
+    for g in goals(goal_sign) {
+        if p.x * g >= front && p.y.abs() <= pitch::PENALTY_AREA_WIDTH / 2.0 {
+            p.x = g * (front - EPS);
+            p.y = if p.y > 0.0 { 1.0 } else { -1.0 } * (pitch::PENALTY_AREA_WIDTH / 2.0 + EPS);
+        }
+    }
+    p
+}
+
+/// rcssserver's `Referee::moveOutOfGoalArea`: a point inside a goal area moves
+/// along x to just in front of it; y stays.
+pub fn out_of_goal_area(mut p: Vec2, goal_sign: Option<f64>) -> Vec2 {
+    let front = pitch::HALF_LENGTH - pitch::GOAL_AREA_LENGTH;
+    for g in goals(goal_sign) {
+        if p.x * g >= front && p.y.abs() <= pitch::GOAL_AREA_WIDTH / 2.0 {
+            p.x = g * (front - EPS);
+        }
+    }
+    p
+}
+
 /// Pushes players of `side` (None = everyone) out of the circle of radius `r`
 /// around `centre`.
 pub fn clear_circle(world: &mut World, side: Option<Side>, centre: Vec2, r: f64) {

@@ -2,7 +2,7 @@
 //! in constructed situations.
 
 use crate::support::*;
-use goalmine_core::{BodyCommand, ClientCommand, PlayMode, Profile, Side, Vec2};
+use goalmine_core::{BodyCommand, ClientCommand, PlayMode, PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{step, trainer, Event, Recorder, RefereeCall, World};
 
 fn ball_only(profile: Profile, ball: Vec2, vel: Vec2) -> World {
@@ -581,4 +581,55 @@ fn the_real_servers_intentional_fouls_get_the_same_cards() {
         let want: Vec<String> = std::iter::once(format!("foul_charge_{}", t.side.letter())).chain(f.yellow.then_some(card)).collect();
         assert_eq!(calls, want, "{} cycle {}", f.log, f.time);
     }
+}
+
+/// A seen intentional foul by the tackler at `at` on an opponent 0.7 m ahead
+/// with the ball between them (judged as in the cycle of the tackle): the ball
+/// as the referee places it, and the play mode 31 cycles later.
+fn foul_placement(tackler: PlayerId, at: Vec2) -> (Vec2, PlayMode) {
+    let ahead = Vec2::new(tackler.side.sign() * 0.7, 0.0);
+    let victim = PlayerId { side: tackler.side.opponent(), unum: 9 };
+    let mut w = world_with(quiet(Profile::v19()), &[(tackler, at, 0.0), (victim, at + ahead, 0.0)]);
+    w.player_types[0].foul_detect_probability = 1.0;
+    trainer::place_ball(&mut w, at + ahead * 0.5, Vec2::ZERO);
+    let mut rec = Recorder::default();
+    goalmine_engine::referee::foul::judge_tackle(&mut w, tackler.index(), true, &[victim.index()], &mut rec);
+    assert_eq!(w.play_mode, PlayMode::foul_charge(tackler.side));
+    let placed = w.ball.pos;
+    idle(&mut w, 31, &mut rec);
+    assert_eq!(w.ball.pos, placed, "the free kick is taken where the foul put the ball");
+    (placed, w.play_mode)
+}
+
+/// rcssserver's FoulRef::callFoul puts the ball where the tackler stood, on
+/// the pitch, out of both goal areas and out of the fouled team's penalty
+/// area (to its front corner). The cases are real: the tackler's position in
+/// the rcg's show before the foul and the ball in the foul's show, from
+/// shared/data/real-logs/rcssserver-19 (rcg prints 4 decimals).
+#[test]
+fn the_foul_puts_the_ball_where_the_real_server_puts_it() {
+    let real = [
+        // M1 3503: r6 in midfield -> the ball at r6.
+        (pid(R, 6), (26.3517, -0.7875), (26.3517, -0.7875)),
+        // M1 309: r11 in the left penalty area (the fouled team's) -> its corner.
+        (pid(R, 11), (-51.0085, -18.94), (-36.0, -20.16)),
+        // M4 2550: r10 in the left goal area -> out of it, then out of the area.
+        (pid(R, 10), (-51.6037, -6.3108), (-36.0, -20.16)),
+        // M4 2717: l11 in the right penalty area.
+        (pid(L, 11), (44.9595, -12.0451), (36.0, -20.16)),
+        // 20261213193640 4264: r9 just wide of the left area (|y| 20.2425 > 20.16) -> stays.
+        (pid(R, 9), (-50.7981, 20.2425), (-50.7981, 20.2425)),
+    ];
+    for (tackler, at, want) in real {
+        let (ball, mode) = foul_placement(tackler, Vec2::new(at.0, at.1));
+        assert!((ball.x - want.0).abs() < 1e-4 && (ball.y - want.1).abs() < 1e-4, "{tackler:?} at {at:?}: ball {ball:?}, real {want:?}");
+        assert_eq!(mode, PlayMode::free_kick(tackler.side.opponent()), "{tackler:?}");
+    }
+    // A foul in the tackler's own penalty area: an indirect free kick there
+    // (rcssserver awards no penalty kick); in its goal area, moved out along x.
+    let (ball, mode) = foul_placement(pid(L, 4), Vec2::new(-45.0, 5.0));
+    assert_eq!((ball, mode), (Vec2::new(-45.0, 5.0), PlayMode::IndFreeKickR));
+    let (ball, mode) = foul_placement(pid(L, 4), Vec2::new(-50.0, -3.0));
+    assert!((ball.x + 47.0).abs() < 1e-9 && ball.y == -3.0 && ball.x > -47.0, "{ball:?}");
+    assert_eq!(mode, PlayMode::IndFreeKickR);
 }

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x6b69_7324_9e81_2f1c, 0xee93_0a5e_8f17_c6d9, 0x17c6_2499_6ccb_cdca);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0xd41e_6839_d594_1931, 0x4eb4_dcf3_dda7_00be, 0x2484_df44_930c_e2e7);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
