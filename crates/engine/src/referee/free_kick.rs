@@ -36,7 +36,8 @@ pub fn judge_touch(world: &mut World, i: usize, touch: Touch) -> Option<Call> {
         match world.referee.free_kick_taker {
             Some((t, true)) if t == i && is_kick && world.profile.server.free_kick_faults => {
                 world.referee.free_kick_taker = None;
-                let at = world.ball.pos;
+                // rcssserver's callFreeKickFault: on the pitch, out of the faulting team's penalty area.
+                let at = super::placement::out_of_penalty_area(super::placement::truncate_to_pitch(world.ball.pos), Some(-id.side.sign()));
                 return Some(
                     Call::at(PlayMode::free_kick_fault(id.side), at).then(PlayMode::free_kick(id.side.opponent()), Some(at)),
                 );

@@ -194,8 +194,19 @@ fn back_pass_to_the_goalie_is_an_indirect_free_kick() {
 
 #[test]
 fn free_kick_fault_when_the_taker_dashes_and_kicks_again() {
-    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 7), Vec2::new(0.0, 0.0), 0.0), (pid(R, 9), Vec2::new(30.0, 20.0), 0.0)]);
-    trainer::place_ball(&mut w, Vec2::new(0.4, 0.0), Vec2::ZERO);
+    let w = free_kick_fault_from(Vec2::new(0.0, 0.0));
+    assert_eq!(w.play_mode, PlayMode::FreeKickFaultL);
+    // rcssserver's callFreeKickFault: a fault inside the faulting team's own
+    // penalty area puts the ball at the area's front corner, on the ball's side.
+    let w = free_kick_fault_from(Vec2::new(-45.0, 5.0));
+    assert_eq!(w.play_mode, PlayMode::FreeKickFaultL);
+    assert!((w.ball.pos.x + 36.0).abs() < 1e-9 && (w.ball.pos.y - 20.16).abs() < 1e-9, "{:?}", w.ball.pos);
+}
+
+/// l7 takes a free kick at `at`, dashes after the ball and kicks it again.
+fn free_kick_fault_from(at: Vec2) -> World {
+    let mut w = world_with(quiet(Profile::v19()), &[(pid(L, 7), at, 0.0), (pid(R, 9), Vec2::new(30.0, 20.0), 0.0)]);
+    trainer::place_ball(&mut w, at + Vec2::new(0.4, 0.0), Vec2::ZERO);
     trainer::change_mode(&mut w, PlayMode::FreeKickL, &mut ());
     step_with(&mut w, &[(pid(L, 7), BodyCommand::Kick { power: 10.0, dir: 0.0 })], &mut Recorder::default());
     assert_eq!(w.play_mode, PlayMode::PlayOn);
@@ -207,7 +218,7 @@ fn free_kick_fault_when_the_taker_dashes_and_kicks_again() {
             break;
         }
     }
-    assert_eq!(w.play_mode, PlayMode::FreeKickFaultL);
+    w
 }
 
 #[test]
