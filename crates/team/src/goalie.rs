@@ -2,9 +2,10 @@
 //! least of the goal uncovered (both posts reachable in time, by the
 //! dash/turn reach model), intercepts a shot at the earliest point of its
 //! path it can reach with its catch area, catches aimed at the ball, comes out
-//! for a loose ball it reaches before any attacker, never catches a back
-//! pass, clears or passes when it may not catch, and distributes after a
-//! catch with its moves. `goalie_skill` degrades this best: a lower skill
+//! for a loose ball it reaches before any attacker, sets (brakes to rest,
+//! facing the ball) rather than charge an attacker who has the ball in
+//! shooting range, never catches a back pass, clears or passes when it may
+//! not catch, and distributes after a catch with its moves. `goalie_skill` degrades this best: a lower skill
 //! catches only nearer the body, dashes less hard and stands less well.
 //!
 //! About 500 lines of behaviour and 100 of tests: one role's whole decision,
@@ -33,6 +34,15 @@ const GUARD_SLACK_CAP: i32 = 2;
 const ALERT_SKILL: f64 = 0.6;
 /// Beyond this distance of the ball to the goal (m) no shot is weighed.
 const GUARD_RANGE: f64 = 40.0;
+/// An attacker on the ball within this distance of the goal (m) may shoot:
+/// the goalie sets (71 of the 73 shots of the real logs came from within 25 m).
+const SET_RANGE: f64 = 25.0;
+/// Within this distance (m) of its guard point the goalie brakes to set.
+const SET_NEAR: f64 = 2.0;
+/// A drift that ends this near (m) the guard point needs no brake.
+const SET_SETTLE: f64 = 0.5;
+/// Slower than this (m/cycle) the goalie counts as set.
+const SET_SPEED: f64 = 0.1;
 
 /// A guard point and the body direction (rad) to wait in.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,14 +109,61 @@ impl Team {
             return self.goalie_kick(obs, k);
         }
         let loose = !self.sit.opp_can_kick && self.sit.goalie_t < self.sit.opp_t;
-        if shot || self.sit.goalie_t <= self.sit.our_t || loose {
+        // An attacker with the ball at his feet within shooting range, which
+        // the goalie cannot take next cycle: it does not run at him (helios-
+        // base's goalie chases no ball an opponent has two cycles sooner) but
+        // sets, at rest and facing the ball, as real goalies are at the kick
+        // (the real logs: 88 % of the goalies slower than 0.2 m/cycle at a
+        // shot): a goalie on the run turns slowly and drifts past a shot.
+        // A dribbler's push ahead it still contests as our quickest: kept
+        // from those too, the engine's goalie conceded more (7.3 against 6.3
+        // goals a match, `goalmine compare` strong/elite, 40 matches, seed 101).
+        let set = self.sit.opp_can_kick && self.sit.goalie_t > 1 && self.sit.seen_ball.dist(OWN_GOAL) < SET_RANGE;
+        if shot || (!set && self.sit.goalie_t <= self.sit.our_t) || loose {
             let radius = if may_catch { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
             if let Some((point, cycles)) = self.goalie_meeting_point(k, radius, shot) {
                 let power = self.dash_power(obs, k, 100.0 * (0.6 + 0.4 * skill), true);
                 return self.goalie_run(obs, k, point, cycles, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
             }
         }
+        if set {
+            if let Some(brake) = self.goalie_set(obs, k) {
+                return Some(brake);
+            }
+        }
         self.goalie_position(obs, k)
+    }
+
+    /// Near its guard point and still moving: the dash that stops it (the
+    /// push that cancels its velocity, at the effectiveness of the dash's
+    /// angle, as far as the power allows). None at rest, far from the guard
+    /// point (it must get there first), or when its drift takes it nearer.
+    fn goalie_set(&self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
+        let me = self.sit.pl[k];
+        let speed = me.vel.norm();
+        let guard = self.mem.guard?;
+        let model = self.model.as_ref()?;
+        let here = guard.point.dist(me.pos);
+        // Its drift takes it nearer the guard point (or ends by it): the guard
+        // step brings it to rest there. Braked is only a goalie drifting away
+        // (the guard point moved across with the attacker) or past.
+        let settles = model.inertia_point(&me.mover()).dist(guard.point) < here.max(SET_SETTLE);
+        if speed < SET_SPEED || here > SET_NEAR || settles {
+            return None;
+        }
+        let motion = model.motion(me.player_type);
+        let pt = self.ptype(obs, k);
+        let sp = &obs.profile.server;
+        let back = normalize_angle((-me.vel).angle() - me.body);
+        if !obs.profile.rules.dash_with_direction && back.abs() > 0.3 {
+            // Without angled dashes only a forward dash against the motion brakes.
+            return None;
+        }
+        let step = sp.dash_angle_step.max(1e-3);
+        let dir = if obs.profile.rules.dash_with_direction { (back.to_degrees() / step).round() * step } else { 0.0 };
+        let per_power = motion.dash_rate(dir.to_radians()).max(1e-3) * pt.dash_power_rate * me.effort;
+        let power = (speed / per_power.max(1e-9)).min(sp.max_dash_power);
+        Some(BodyCommand::Dash { power, dir })
     }
 
     /// The earliest point of the seen ball path inside the penalty area
@@ -120,11 +177,10 @@ impl Team {
     fn goalie_meeting_point(&mut self, k: usize, radius: f64, shot: bool) -> Option<(Vec2, usize)> {
         let model = self.model.as_ref()?;
         let m = self.sit.pl[k].mover();
-        let from = model.inertia_point(&m);
         let path = &self.sit.path[..self.sit.path_len];
         let cycle = self.mem.cycle;
         if let Some((kept, at)) = self.mem.goalie_target.filter(|_| shot) {
-            let held = (cycle <= at + 1).then(|| path.iter().enumerate().skip(1).take(MAX_CYCLES).find(|&(t, &b)| b.dist(kept) <= radius * 0.5 && model.plan_catch(&m, from, kept, radius * 0.5).is_some_and(|p| p.cycles as usize <= t))).flatten();
+            let held = (cycle <= at + 1).then(|| path.iter().enumerate().skip(1).take(MAX_CYCLES).find(|&(t, &b)| b.dist(kept) <= radius * 0.5 && model.plan_catch(&m, model.drift_point(&m, t), kept, radius * 0.5).is_some_and(|p| p.cycles as usize <= t))).flatten();
             if let Some((t, _)) = held {
                 self.mem.goalie_target = Some((kept, cycle));
                 return Some((kept, t));
@@ -140,7 +196,9 @@ impl Team {
             if !pitch::in_penalty_area(b, -1.0, -0.5) {
                 continue;
             }
-            let Some(plan) = model.plan_catch(&m, from, b, radius).filter(|p| p.cycles as usize <= t) else { continue };
+            // From where its drift leaves it at cycle t: the drift to rest
+            // would put a goalie on the run past a ball that passes it soon.
+            let Some(plan) = model.plan_catch(&m, model.drift_point(&m, t), b, radius).filter(|p| p.cycles as usize <= t) else { continue };
             if !shot {
                 self.mem.goalie_target = None;
                 return Some((b, t));
@@ -171,7 +229,7 @@ impl Team {
         let me = self.sit.pl[k];
         let model = self.model.as_ref()?;
         let m = me.mover();
-        let from = model.inertia_point(&m);
+        let from = model.drift_point(&m, cycles);
         let deep = model.plan_catch(&m, from, point, radius * 0.5).filter(|p| p.cycles as usize <= cycles);
         let plan = deep.or_else(|| model.plan_catch(&m, from, point, radius))?;
         if plan.cycles == 0 {

@@ -226,6 +226,19 @@ impl ReachModel {
         m.pos + m.vel * (1.0 / (1.0 - t.decay))
     }
 
+    /// Where the player drifts to in `t` cycles without any command (its
+    /// velocity decays each step). Player motion is linear below the speed
+    /// cap, so a run of `t` cycles ends at this point plus what the dashes
+    /// alone would cover from rest: for a point of the ball's path `t`
+    /// cycles ahead this is the exact start of the dash table, where
+    /// [`Self::inertia_point`] (the drift to rest) overshoots a moving
+    /// player by `vel * decay^t / (1 - decay)`.
+    #[inline]
+    pub fn drift_point(&self, m: &Mover, t: usize) -> Vec2 {
+        let d = self.motion(m.player_type).decay;
+        m.pos + m.vel * ((1.0 - math::powi(d, t.min(MAX_CYCLES) as i32)) / (1.0 - d))
+    }
+
     /// Turns needed before dashing at `target` from the drift point `from`.
     #[inline]
     fn turns(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> u32 {
@@ -571,6 +584,20 @@ mod tests {
         let mut out = [Vec2::ZERO; MAX_CYCLES + 1];
         let n = model.ball_path(pos, vel, Vec2::new(60.0, 40.0), &mut out);
         out[..n].to_vec()
+    }
+
+    #[test]
+    fn the_drift_point_follows_the_decaying_velocity_to_the_inertia_point() {
+        let (_, model) = model();
+        let mut me = standing(Vec2::new(-40.0, 5.0), 0.0);
+        me.vel = Vec2::new(0.3, -0.2);
+        // Type 0 decays by 0.4: 0.3, then 0.12 more, then 0.048 more, ... to 0.3 / 0.6 = 0.5.
+        assert_eq!(model.drift_point(&me, 0), me.pos);
+        let one = model.drift_point(&me, 1) - me.pos;
+        assert!((one.x - 0.3).abs() < 1e-12 && (one.y + 0.2).abs() < 1e-12, "{one:?}");
+        let two = model.drift_point(&me, 2) - me.pos;
+        assert!((two.x - 0.42).abs() < 1e-12 && (two.y + 0.28).abs() < 1e-12, "{two:?}");
+        assert!(model.drift_point(&me, MAX_CYCLES).dist(model.inertia_point(&me)) < 1e-9);
     }
 
     #[test]
