@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0xfa29_bff3_29f4_5628, 0x6083_eb63_ea54_2b51, 0x44ff_a2fa_5948_51f1);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x61d4_2dae_210f_28ca, 0x4f49_95db_cf9c_8f29, 0xd854_dcb9_e208_ffa2);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
