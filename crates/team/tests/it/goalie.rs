@@ -69,3 +69,32 @@ fn goalie_does_not_catch_a_back_pass() {
     assert!(!tally.modes.contains(&PlayMode::BackPassL), "{:?}", tally.modes);
     assert!(goalie_kicked, "it played the ball with its feet instead");
 }
+
+#[test]
+fn goalie_sets_against_an_attacker_with_the_ball_instead_of_charging_him() {
+    // An attacker stands 12 m out with the ball at his feet (his team sends
+    // nothing, so he keeps it). The goalie, 1.5 m from its line, drifts at
+    // 0.35 m/cycle away from the middle of its goal, where its guard point
+    // for a central ball lies. Real goalies are at rest at a kick (the
+    // shared real logs: 88 % slower than 0.2 m/cycle at a shot): it brakes
+    // at once, and waits near its line instead of running at the attacker,
+    // who would shoot past it on the run.
+    let keeper = pid(Side::Left, 1);
+    let attacker = pid(Side::Right, 9);
+    let mut w = world_with(quiet(Profile::v19()), &[(keeper, Vec2::new(-51.0, -1.0), 0.0), (attacker, Vec2::new(-40.2, 0.0), 180.0)]);
+    trainer::place_player(&mut w, keeper, Vec2::new(-51.0, -1.0), Vec2::new(0.0, -0.35), 0.0);
+    trainer::place_ball(&mut w, Vec2::new(-40.7, 0.0), Vec2::ZERO);
+    let mut team = Team::new(Side::Left, &preset("elite").unwrap(), 5);
+    let mut frame = Frame::empty();
+    let mut tally = Tally::default();
+    cycle(&mut w, &mut frame, &mut [&mut team], &mut tally);
+    // Decay alone leaves 0.35 * 0.4 = 0.14 m/cycle; the brake cancels most of it.
+    let v = w.player(keeper).vel.norm();
+    assert!(v < 0.08, "it did not brake: {v} m/cycle");
+    for _ in 0..20 {
+        cycle(&mut w, &mut frame, &mut [&mut team], &mut tally);
+        let p = w.player(keeper).pos;
+        assert!(p.x < -52.5 + 4.0, "it ran out at the attacker: {p:?}");
+    }
+    assert!(w.player(keeper).vel.norm() < 0.2, "not set at the end: {:?}", w.player(keeper).vel);
+}
