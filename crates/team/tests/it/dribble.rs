@@ -34,26 +34,7 @@ fn a_carrier_dribbles_round_a_defender_in_its_way_and_keeps_the_ball() {
         &[(carrier, Vec2::new(10.0, 0.0), 0.0), (defender, Vec2::new(14.0, 0.0), 180.0), (pid(R, 1), Vec2::new(51.0, 0.0), 180.0)],
     );
     goalmine_engine::trainer::place_ball(&mut w, Vec2::new(10.5, 0.0), Vec2::ZERO);
-    let (mut left, mut right) = (Team::new(L, &preset("elite").unwrap(), 1), Team::new(R, &preset("elite").unwrap(), 2));
-    let mut frame = Frame::empty();
-    let mut touches = Touches::default();
-    let mut first_dir = None;
-    for _ in 0..30 {
-        w.write_frame(&mut frame);
-        let mut commands = [goalmine_core::ClientCommand::NONE; 22];
-        for (i, c) in commands.iter_mut().enumerate() {
-            if w.players[i].enabled {
-                let me = goalmine_core::PlayerId::from_index(i);
-                let obs = goalmine_engine::Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
-                *c = if me.side == L { left.act(&obs) } else { right.act(&obs) };
-            }
-        }
-        let before = touches.0.len();
-        goalmine_engine::step(&mut w, &commands, &mut touches);
-        if first_dir.is_none() && touches.0[before..].iter().any(|t| t.1 == carrier) {
-            first_dir = Some(w.ball.vel);
-        }
-    }
+    let (touches, first_dir) = play_elite_teams(&mut w, 30, carrier);
     let v = first_dir.expect("the carrier kicks the ball");
     // Not at the defender: the ball goes off the line to it by more than the
     // tackle's reach allows at that distance (1.25 m wide at 3.5 m: ~20 deg).
@@ -86,11 +67,24 @@ fn a_carrier_pressed_within_3_m_passes_before_the_tackle_reaches_it() {
         ],
     );
     goalmine_engine::trainer::place_ball(&mut w, Vec2::new(0.5, 0.0), Vec2::ZERO);
+    let (touches, first_kick) = play_elite_teams(&mut w, 25, carrier);
+    let v = first_kick.expect("the carrier kicks the ball");
+    // Towards the mate (-8, -8) from the ball (0.5, 0): within 25 deg.
+    let to_mate = Vec2::new(-8.5, -8.0);
+    let cos = v.dot(to_mate) / (v.norm() * to_mate.norm());
+    assert!(cos > goalmine_core::math::cos(25f64.to_radians()), "the carrier's first kick is not the pass to the mate: ball velocity {v:?}");
+    let first_other = touches.0.iter().find(|t| t.1 != carrier).map(|t| t.1);
+    assert_eq!(first_other, Some(mate), "the next to touch the ball after the carrier: {:?}", touches.0);
+}
+
+/// `cycles` steps of two `elite` teams playing the scene `w`: every touch of
+/// the ball, and the ball's velocity after `carrier`'s first kick.
+fn play_elite_teams(w: &mut goalmine_engine::World, cycles: u32, carrier: goalmine_core::PlayerId) -> (Touches, Option<Vec2>) {
     let (mut left, mut right) = (Team::new(L, &preset("elite").unwrap(), 1), Team::new(R, &preset("elite").unwrap(), 2));
     let mut frame = Frame::empty();
     let mut touches = Touches::default();
     let mut first_kick = None;
-    for _ in 0..25 {
+    for _ in 0..cycles {
         w.write_frame(&mut frame);
         let mut commands = [goalmine_core::ClientCommand::NONE; 22];
         for (i, c) in commands.iter_mut().enumerate() {
@@ -101,16 +95,10 @@ fn a_carrier_pressed_within_3_m_passes_before_the_tackle_reaches_it() {
             }
         }
         let before = touches.0.len();
-        goalmine_engine::step(&mut w, &commands, &mut touches);
+        goalmine_engine::step(w, &commands, &mut touches);
         if first_kick.is_none() && touches.0[before..].iter().any(|t| t.1 == carrier) {
             first_kick = Some(w.ball.vel);
         }
     }
-    let v = first_kick.expect("the carrier kicks the ball");
-    // Towards the mate (-8, -8) from the ball (0.5, 0): within 25 deg.
-    let to_mate = Vec2::new(-8.5, -8.0);
-    let cos = v.dot(to_mate) / (v.norm() * to_mate.norm());
-    assert!(cos > goalmine_core::math::cos(25f64.to_radians()), "the carrier's first kick is not the pass to the mate: ball velocity {v:?}");
-    let first_other = touches.0.iter().find(|t| t.1 != carrier).map(|t| t.1);
-    assert_eq!(first_other, Some(mate), "the next to touch the ball after the carrier: {:?}", touches.0);
+    (touches, first_kick)
 }
