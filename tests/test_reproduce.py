@@ -179,10 +179,6 @@ def test_reproduce_tiny_run_writes_the_report(tmp_path: Path) -> None:
     assert res.matches == 8
     assert {r["model"] for r in res.evaluation} >= {"paper-mlp", "kok-lda", "logreg", "gbm"}
     assert res.best_learner in {"kok-lda", "logreg", "gbm"}
-    # The paper's MLP has one input per variable the analysis kept, raw and derived (the paper's
-    # 22 inputs were its kept variables, new ones included), and never `time`.
-    mlp_doc = json.loads((tmp_path / "r" / "models" / "paper-mlp.json").read_text())
-    assert mlp_doc["features"] == [f for f in res.selected if f != "time"]
     assert any(s.startswith("(a) tournament") for s in steps) and any(s.startswith("(c)") for s in steps)
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     assert summary["config"]["seed"] == 0 and summary["shots"] == res.shots
@@ -216,7 +212,8 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
         calls.append({"a": a, "b": b, "team": team, "matches": matches, "seed": seed})
         rows = []
         for k, (pair, s, side) in enumerate(experiment.paired_seeds(matches, seed)):
-            rows.append({"pair": pair, "seed": s, "a_side": side, "goals_a": k % 3, "goals_b": 1,
+            # goals_b 50: a score no real match reaches, so the replay's check must refuse these rows.
+            rows.append({"pair": pair, "seed": s, "a_side": side, "goals_a": k % 3, "goals_b": 50,
                          "kicks_a": 3, "kicks_b": 2})
             if progress is not None:
                 progress(k + 1, matches)
@@ -245,6 +242,11 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
     assert "Experiment 1 for each Kok threshold" in page and "kok-sweep/threshold-0.9/table.md" in page
     assert experiment.PAPER_TABLE2.a.name in page, "the paper's Table 2 beside ours"
     assert (tmp_path / "r" / "experiment1" / "table.md").exists()
+    # The paper's MLP has one input per variable the analysis kept, raw and derived (the paper's
+    # 22 inputs were its kept variables, new ones included), and never `time`.
+    assert res.selected, "the novice side's goals let the analysis keep variables"
+    mlp_doc = json.loads((tmp_path / "r" / "models" / "paper-mlp.json").read_text())
+    assert mlp_doc["features"] == [f for f in res.selected if f != "time"]
     # the stand-in's rows are not the real matches: the replay played again does not match them, so none
     assert res.experiments["experiment1"]["replay"] is None
 
