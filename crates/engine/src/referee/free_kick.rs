@@ -1,6 +1,7 @@
 //! Free-kick-like restarts: who may take them, when play resumes, the
 //! goal-kick area rule, the free-kick fault and the timeout.
 
+use super::placement::{out_of_penalty_area, truncate_to_pitch};
 use super::{touch, Call, Touch};
 use crate::world::World;
 use goalmine_core::{pitch, PlayMode};
@@ -37,7 +38,7 @@ pub fn judge_touch(world: &mut World, i: usize, touch: Touch) -> Option<Call> {
             Some((t, true)) if t == i && is_kick && world.profile.server.free_kick_faults => {
                 world.referee.free_kick_taker = None;
                 // rcssserver's callFreeKickFault: on the pitch, out of the faulting team's penalty area.
-                let at = super::placement::out_of_penalty_area(super::placement::truncate_to_pitch(world.ball.pos), Some(-id.side.sign()));
+                let at = out_of_penalty_area(truncate_to_pitch(world.ball.pos), Some(-id.side.sign()));
                 return Some(
                     Call::at(PlayMode::free_kick_fault(id.side), at).then(PlayMode::free_kick(id.side.opponent()), Some(at)),
                 );
