@@ -84,6 +84,83 @@ pub(crate) fn attack_value(p: Vec2) -> f64 {
     p.x + 1.5 * (SHOOTING_ZONE - p.dist(OPP_GOAL)).max(0.0)
 }
 
+/// x (m, own coordinates) of the ball from which the attack fills the box:
+/// about 30 m from the goal, where a cross or a cut-back can follow within a
+/// dribble or two. Real helios-base and Cyrus2D attacks have two attackers
+/// in the area while the ball is 12-28 m from the goal (`scripts/attack_shape.py`).
+const BOX_RUN_X: f64 = 24.0;
+
+/// Distance to the goal (m) within which a receiver in space can shoot
+/// first time: real helios-base shots are 75 % within 15 m.
+const FIRST_TIME_DIST: f64 = 16.0;
+
+/// The mates who make the box runs: the three forwards and the central
+/// midfielder (a midfielder arriving late at the penalty spot, the cut-back's
+/// target, as real attacks have one).
+const BOX_RUNNERS: [usize; 4] = [9, 8, 10, 6];
+
+/// Extra cost (m) of the midfielder taking a post: the forwards attack the
+/// posts, the midfielder the spot, unless it is much closer.
+const MIDFIELD_POST_COST: f64 = 6.0;
+
+/// The runs into the box of an attack near it, by mate index: the near post,
+/// the far post (as seen from the ball's side) and the penalty spot, each
+/// taken by the runner that gets the three filled with the least running
+/// (the carrier, who has the ball or goes for it, runs with the ball). None
+/// for everyone when the team does not have the ball or it is far from the
+/// box. The spots stay onside; a deep defence pulls them out of the area.
+pub(crate) fn box_runs(s: &Situation, carrier: Option<usize>) -> [Option<Vec2>; 11] {
+    let mut runs = [None; 11];
+    let ours = (0..11).any(|j| s.mate_kickable[j]) || (s.our_t <= s.opp_t && !s.opp_can_kick);
+    let ball = s.seen_ball;
+    if s.mode != crate::situation::Mode::PlayOn || !ours || ball.x < BOX_RUN_X {
+        return runs;
+    }
+    let side = if ball.y >= 0.0 { 1.0 } else { -1.0 };
+    let onside = |p: Vec2| Vec2::new(p.x.min(s.offside_line - 0.8), p.y);
+    let spots = [
+        onside(Vec2::new(pitch::HALF_LENGTH - 5.0, 3.5 * side)),
+        onside(Vec2::new(pitch::HALF_LENGTH - 6.5, -5.0 * side)),
+        onside(Vec2::new(pitch::HALF_LENGTH - pitch::PENALTY_SPOT_DIST - 0.5, -side)),
+    ];
+    let mut runners = [0usize; 4];
+    let mut n = 0;
+    for j in BOX_RUNNERS.into_iter().filter(|&j| Some(j) != carrier && s.pl[j].enabled) {
+        runners[n] = j;
+        n += 1;
+    }
+    let cost = |j: usize, spot: usize| {
+        let extra = if spot < 2 && formation::role(j as u8 + 1) != Role::Forward { MIDFIELD_POST_COST } else { 0.0 };
+        s.pl[j].pos.dist(spots[spot]) + extra
+    };
+    // Every way of giving the spots to distinct runners (at most 4 * 3 * 2).
+    let mut best: Option<(f64, [Option<usize>; 3])> = None;
+    for a in 0..n {
+        for b in (0..n).filter(|&b| b != a) {
+            for c in (0..n).filter(|&c| c != a && c != b) {
+                let pick = [runners[a], runners[b], runners[c]];
+                let total: f64 = (0..3).map(|i| cost(pick[i], i)).sum();
+                if best.is_none_or(|x| total < x.0 - 1e-9) {
+                    best = Some((total, pick.map(Some)));
+                }
+            }
+        }
+    }
+    if let Some((_, pick)) = best {
+        for (i, j) in pick.iter().enumerate() {
+            if let Some(j) = *j {
+                runs[j] = Some(spots[i]);
+            }
+        }
+    }
+    runs
+}
+
+/// A runner more than 2 m from its spot sprints there; closer, it settles.
+fn me_far(me: Vec2, spot: Vec2) -> bool {
+    me.dist(spot) > 2.0
+}
+
 impl Team {
     pub(crate) fn field_play_on(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         if self.sit.mate_kickable[k] && !self.barred(k) {
@@ -110,6 +187,12 @@ impl Team {
             Some(f) if self.barred(f) => s.second_fastest,
             other => other,
         }
+    }
+
+    /// The mate on the ball, or the one going to get it: the attack's
+    /// carrier, whom the box runs leave out.
+    fn carrier(&self) -> Option<usize> {
+        (1..11).find(|&j| self.sit.mate_kickable[j] && !self.barred(j)).or_else(|| self.chaser())
     }
 
     fn chase(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
@@ -146,19 +229,11 @@ impl Team {
         if attacking && formation::role(unum) == Role::Forward {
             // Make the run: up to the offside line, into the space off the ball.
             target.x = target.x.max((s.offside_line - 1.0).min(s.seen_ball.x + 18.0));
-            if s.seen_ball.x > 25.0 {
-                // The ball near the box: the centre forward attacks the near
-                // post, the winger away from the ball the far post, the one on
-                // the ball's side offers a pass wide of the carrier.
-                let side = if s.seen_ball.y >= 0.0 { 1.0 } else { -1.0 };
-                let (x, y) = match unum {
-                    10 => (44.0, 3.0 * side),
-                    _ if target.y * side < 0.0 => (42.0, -7.0 * side),
-                    _ => (target.x, target.y),
-                };
-                target = Vec2::new(x.min(s.offside_line - 0.8), y);
-            }
             urgent = true;
+        }
+        if let Some(spot) = box_runs(s, self.carrier())[k] {
+            urgent = me_far(s.pl[k].pos, spot);
+            target = spot;
         }
         let me = s.pl[k];
         let dist = me.pos.dist(target);
@@ -463,6 +538,12 @@ impl Team {
                     continue;
                 }
                 let mut score = 0.8 * (attack_value(recv) - attack_value(ball)) + 0.6 * safety.min(5.0) + 0.1 * recv.x;
+                // A ball to a mate who can shoot first time: close to the goal
+                // and with nobody on him (the real teams' cross to the far
+                // post, the cut-back to the penalty spot).
+                if recv.dist(OPP_GOAL) < FIRST_TIME_DIST {
+                    score += 0.5 * (s.nearest_opp_dist(recv) - 1.0).clamp(0.0, 4.0);
+                }
                 if recv.x < -36.0 && recv.y.abs() < 20.0 {
                     score -= 25.0;
                 }
@@ -543,4 +624,81 @@ fn opponent_reach(model: &ReachModel, o: &Pl, path: &[Vec2], horizon: usize, del
         return None;
     }
     (1..=horizon).find(|&t| model.can_reach(&m, from, path[t], radius, t + delay as usize)).map(|t| t as u32 + delay)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::situation::Mode;
+
+    /// A scene in play on: our mates and their players where given (the
+    /// rest off the pitch, disabled), the ball at `ball`.
+    fn scene(mates: &[(usize, Vec2)], opps: &[Vec2], ball: Vec2) -> Situation {
+        let mut s = Situation::new();
+        s.mode = Mode::PlayOn;
+        for &(j, p) in mates {
+            s.pl[j] = Pl { pos: p, enabled: true, effort: 1.0, ..Pl::default() };
+        }
+        for (i, &p) in opps.iter().enumerate() {
+            s.pl[11 + i] = Pl { pos: p, enabled: true, effort: 1.0, goalie: i == 0, ..Pl::default() };
+        }
+        s.ball = ball;
+        s.seen_ball = ball;
+        let mut xs: Vec<f64> = opps.iter().map(|p| p.x).collect();
+        xs.sort_by(|a, b| b.total_cmp(a));
+        s.offside_line = xs.get(1).copied().unwrap_or(0.0).max(ball.x).max(0.0);
+        s
+    }
+
+    /// The right wing at x 38 (own coordinates, ball.y < 0): the carrier is
+    /// the right winger (unum 11); the striker, the left winger and the
+    /// central midfielder stand outside the area; a back line at x 44.
+    fn wing_attack() -> Situation {
+        let ball = Vec2::new(38.0, -22.0);
+        let mut s = scene(
+            &[(10, Vec2::new(37.6, -22.2)), (9, Vec2::new(31.0, -2.0)), (8, Vec2::new(30.0, 14.0)), (6, Vec2::new(22.0, 0.0)), (7, Vec2::new(25.0, -12.0))],
+            &[Vec2::new(51.0, -2.0), Vec2::new(44.0, -14.0), Vec2::new(44.0, -5.0), Vec2::new(44.0, 4.0), Vec2::new(42.0, 13.0)],
+            ball,
+        );
+        s.mate_kickable[10] = true;
+        s.our_t = 0;
+        s.opp_t = 3;
+        s
+    }
+
+    #[test]
+    fn with_the_ball_on_the_wing_three_mates_run_into_the_area() {
+        let s = wing_attack();
+        let runs = box_runs(&s, Some(10));
+        for (j, what) in [(9, "striker"), (8, "far winger"), (6, "central midfielder")] {
+            let p = runs[j].unwrap_or_else(|| panic!("the {what} makes no run: {runs:?}"));
+            assert!(pitch::in_penalty_area(p, 1.0, 0.0), "the {what}'s spot {p:?} is outside the area");
+            assert!(p.x <= s.offside_line - 0.8 + 1e-9, "the {what}'s spot {p:?} is offside of {}", s.offside_line);
+        }
+        // The far winger attacks the far post (the side away from the ball), the
+        // striker the near one, the midfielder the spot (between them, deepest).
+        assert!(runs[8].unwrap().y > 2.0 && runs[9].unwrap().y < -2.0, "{runs:?}");
+        assert!(runs[6].unwrap().x < runs[8].unwrap().x.min(runs[9].unwrap().x), "{runs:?}");
+        // The carrier runs with the ball; the near-side midfielder stays in support.
+        assert_eq!(runs[10], None);
+        assert_eq!(runs[7], None);
+    }
+
+    #[test]
+    fn the_runs_hold_while_a_cross_is_in_flight_and_stop_when_the_ball_is_lost() {
+        // The cross on its way to a mate: nobody has it, but we get there first.
+        let mut s = wing_attack();
+        s.mate_kickable[10] = false;
+        s.our_t = 4;
+        s.opp_t = 7;
+        assert!(box_runs(&s, Some(8)).iter().filter(|r| r.is_some()).count() == 3);
+        // They win it: the runs stop (the defence's plan takes over).
+        s.our_t = 6;
+        s.opp_t = 2;
+        assert!(box_runs(&s, Some(8)).iter().all(|r| r.is_none()));
+        // Far from the box the team keeps its shape.
+        let mut far = wing_attack();
+        far.seen_ball = Vec2::new(10.0, -22.0);
+        assert!(box_runs(&far, Some(10)).iter().all(|r| r.is_none()));
+    }
 }

@@ -2,6 +2,7 @@
 
 mod support;
 
+mod attack;
 mod dribble;
 mod goalie;
 mod kick;
