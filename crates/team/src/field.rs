@@ -486,7 +486,7 @@ struct Safety {
 
 /// The first opponent cycle on `path` within `horizon` (kick delay
 /// included), and whether that opponent is the goalie.
-fn first_opponent(model: &ReachModel, s: &Situation, path: &[Vec2], horizon: usize, delay: u32) -> Option<(u32, bool)> {
+pub(crate) fn first_opponent(model: &ReachModel, s: &Situation, path: &[Vec2], horizon: usize, delay: u32) -> Option<(u32, bool)> {
     s.pl[11..]
         .iter()
         .filter(|o| o.enabled)

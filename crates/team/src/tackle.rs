@@ -14,7 +14,18 @@
 //! kick (or a card, when it charges) if the referee sees it
 //! (`foul_detect_probability`). HELIOS tackles so in 32 of the 42 tackles of
 //! the first shared rcssserver-19 log, and 13 of them were called.
+//!
+//! The tackle's direction (v19 tackles by direction) is where the ball is
+//! safest: a mate first by a margin, else, in our defensive third, out of
+//! the pitch before any opponent gets it, else as late as possible for the
+//! opponents, and never towards our own goal. In the nine shared real logs
+//! 27 of the 28 corners follow a defender's tackle that wins the ball near
+//! its goal line and sends it out (`scripts/corner_origins.py`, BENCHMARKS.md
+//! "Corners"); the old choice (upfield, never out) left the engine 0.3.
 
+use crate::field::first_opponent;
+use crate::reach::{ReachModel, MAX_CYCLES};
+use crate::situation::{Situation, PATH};
 use crate::team::Team;
 use goalmine_core::{math, normalize_angle, pitch, state, BodyCommand, PlayerId, ServerParams, Vec2};
 use goalmine_engine::Observation;
@@ -80,25 +91,8 @@ impl Team {
         if plain < least && !foul {
             return None;
         }
-        let aim = self.clear_direction();
         let arg = if obs.profile.rules.tackle_by_direction {
-            // Prefer the clearing direction, but not at the price of most of
-            // the power, and keep the ball on the field.
-            let mut best = (f64::MIN, 0.0);
-            for i in -8..=8 {
-                let dir = i as f64 * PI / 16.0;
-                let abs = me.body + dir;
-                let power = direction_power(sp, dir);
-                let forward = math::cos(normalize_angle(abs - aim));
-                let travel = power * sp.max_tackle_power * sp.tackle_power_rate / (1.0 - sp.ball_decay);
-                let end = s.ball + Vec2::polar(travel, abs);
-                let out = end.y.abs() > pitch::HALF_WIDTH || end.x.abs() > pitch::HALF_LENGTH;
-                let score = power * (0.4 + 0.6 * forward) - if out { 0.5 } else { 0.0 };
-                if score > best.0 {
-                    best = (score, dir);
-                }
-            }
-            best.1.to_degrees()
+            self.tackle_direction(sp, k).to_degrees()
         } else {
             // v11: a power along the body; backwards if the body faces our goal.
             if math::cos(me.body) >= -0.2 {
@@ -108,6 +102,112 @@ impl Team {
             }
         };
         Some(BodyCommand::Tackle { power_or_dir: arg, foul })
+    }
+}
+
+/// The width (rad, a Gaussian's sigma) of the cone around the line to our
+/// goal that a tackled ball should stay out of: a ball played towards our
+/// own goal from a tackle is a ball given to the attackers at its mouth.
+const GOAL_ANGLE_SIGMA: f64 = 40.0 * PI / 180.0;
+
+/// The share of a safe ball's value kept by a ball that goes out of play
+/// before any opponent reaches it, in our defensive third: a corner or a
+/// throw-in concedes a set piece, but not the ball at our goal. Below a
+/// ball a mate collects (1), above a ball an opponent collects late.
+const OUT_VALUE_DEFENDING: f64 = 0.75;
+
+/// The same farther upfield, where a ball out of play is only the ball
+/// given away: no better than one an opponent reaches in about 7 cycles.
+const OUT_VALUE_UPFIELD: f64 = 0.35;
+
+/// Cycles by which a mate must beat every opponent to the tackled ball for
+/// it to count as ours (the passes' margin: a model of the opponents'
+/// running is not their running).
+const MATE_MARGIN: u32 = 2;
+
+/// x (m, own coordinates) behind which a tackle is in our defensive third.
+const DEFENSIVE_THIRD_X: f64 = -pitch::HALF_LENGTH / 3.0;
+
+/// Cycles (sigma) over which a ball an opponent collects grows safer: one
+/// he reaches at once is the ball given back under our goal, one he
+/// reaches in 10 cycles or more lets the defence re-form.
+const OPP_REACH_SIGMA: f64 = 6.0;
+
+/// What a tackle that sends the ball on `path` is worth, in [0, 1]: the
+/// first to reach it (a mate, nobody before it leaves the pitch, an
+/// opponent and how late), times how far its course is from the line to
+/// our goal. None for a ball into our goal or past a post within 3 m.
+fn tackle_value(sp: &ServerParams, model: &ReachModel, s: &Situation, path: &[Vec2], me: usize) -> Option<f64> {
+    let end = *path.last()?;
+    let start = path[0];
+    let line = -pitch::HALF_LENGTH;
+    if end.x < line {
+        let y = start.y + (end.y - start.y) * (line - start.x) / (end.x - start.x).min(-1e-9);
+        if y.abs() < sp.goal_half_width() + 3.0 {
+            return None;
+        }
+    }
+    let out = end.x.abs() > pitch::HALF_LENGTH || end.y.abs() > pitch::HALF_WIDTH;
+    let horizon = path.len().saturating_sub(1).min(MAX_CYCLES);
+    let opp = first_opponent(model, s, path, horizon, 0).map(|(t, _)| t);
+    let mate = (0..11)
+        .filter(|&j| j != me && s.pl[j].enabled)
+        .filter_map(|j| {
+            let m = s.pl[j].mover();
+            let from = model.inertia_point(&m);
+            let radius = model.motion(s.pl[j].player_type).kickable_area;
+            (1..=horizon).find(|&t| model.can_reach(&m, from, path[t], radius, t)).map(|t| t as u32)
+        })
+        .min();
+    let first = match (mate, opp) {
+        (Some(m), Some(o)) if m + MATE_MARGIN <= o => 1.0,
+        // A mate only just first: a race at our goal, worth a ball out.
+        (Some(m), Some(o)) if m < o => OUT_VALUE_DEFENDING.min(0.5),
+        (Some(_), None) => 1.0,
+        (_, Some(o)) => 0.7 * (1.0 - math::exp(-(o as f64) * (o as f64) / (2.0 * OPP_REACH_SIGMA * OPP_REACH_SIGMA))),
+        (None, None) if out && start.x < DEFENSIVE_THIRD_X => OUT_VALUE_DEFENDING,
+        (None, None) if out => OUT_VALUE_UPFIELD,
+        // The ball stops on the pitch out of everyone's reach in the
+        // horizon: a race to come.
+        (None, None) => 0.5,
+    };
+    let to_goal = (Vec2::new(line, 0.0) - start).angle();
+    let moving = (end - start).angle();
+    let off = normalize_angle(moving - to_goal).abs();
+    let away = 1.0 - math::exp(-off * off / (2.0 * GOAL_ANGLE_SIGMA * GOAL_ANGLE_SIGMA));
+    Some(first * away)
+}
+
+impl Team {
+    /// The tackle direction (rad, relative to the body) for mate `k` (v19's
+    /// tackle by direction): where the ball is safest from the opponents.
+    /// Like helios-base's tackle, a ball that leaves the pitch before any
+    /// opponent gets it is a safe ball (the tackles that win the ball near
+    /// our goal line are where real corners come from: 27 of the 28 in the
+    /// shared logs), a ball towards our own goal is not, and a ball a mate
+    /// collects first is best.
+    fn tackle_direction(&self, sp: &ServerParams, k: usize) -> f64 {
+        let s = &self.sit;
+        let me = s.pl[k];
+        let Some(model) = self.model.as_ref() else { return 0.0 };
+        // The server's tackle: the power falls from ahead to behind, and with
+        // the ball's angle off the body.
+        let ball_off = normalize_angle((s.ball - me.pos).angle() - me.body).abs();
+        let mut path = [Vec2::ZERO; PATH];
+        let mut best = (f64::MIN, 0.0);
+        for i in -12..=12 {
+            let dir = i as f64 * PI / 16.0;
+            let accel = direction_power(sp, dir) * sp.max_tackle_power * sp.tackle_power_rate * (1.0 - 0.5 * ball_off / PI);
+            let vel = (s.ball_vel + Vec2::polar(accel.min(sp.ball_accel_max), me.body + dir)).clamp_norm(sp.ball_speed_max);
+            let n = model.ball_path(s.ball, vel, Vec2::new(pitch::HALF_LENGTH, pitch::HALF_WIDTH), &mut path);
+            let Some(value) = tackle_value(sp, model, s, &path[..n], k) else { continue };
+            // Ties (e.g. every direction safe) go to the stronger, straighter tackle.
+            let score = value + 0.01 * direction_power(sp, dir);
+            if score > best.0 {
+                best = (score, dir);
+            }
+        }
+        best.1
     }
 }
 

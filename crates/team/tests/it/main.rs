@@ -2,6 +2,7 @@
 
 mod support;
 
+mod defence;
 mod dribble;
 mod goalie;
 mod kick;

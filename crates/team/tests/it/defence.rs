@@ -1,0 +1,98 @@
+//! Defending near our own goal line: where a tackle sends the ball.
+
+use crate::support::*;
+use goalmine_core::{pitch, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
+use goalmine_engine::{Event, EventSink, Observation, World};
+use goalmine_team::{preset, Team};
+
+const L: Side = Side::Left;
+const R: Side = Side::Right;
+
+/// Every touch of the ball (kicks, won tackles, catches) in order.
+#[derive(Default)]
+struct Touches(Vec<(u32, PlayerId, &'static str)>);
+
+impl EventSink for Touches {
+    fn event(&mut self, t: u32, _s: u32, e: &Event) {
+        match *e {
+            Event::Kick { player, .. } => self.0.push((t, player, "kick")),
+            Event::Tackle { player, success: true, .. } => self.0.push((t, player, "tackle")),
+            Event::Catch { player, success: true, .. } => self.0.push((t, player, "catch")),
+            _ => {}
+        }
+    }
+}
+
+/// Steps in which only the left side's `elite` team acts (the right side's
+/// players stand still) until the first touch of the ball: that touch and
+/// the ball's position and velocity just after it.
+fn first_touch_left_only(w: &mut World, cycles: u32) -> Option<((u32, PlayerId, &'static str), Vec2, Vec2)> {
+    let mut left = Team::new(L, &preset("elite").unwrap(), 1);
+    let mut frame = Frame::empty();
+    let mut touches = Touches::default();
+    for _ in 0..cycles {
+        w.write_frame(&mut frame);
+        let mut commands = [ClientCommand::NONE; 22];
+        for (i, c) in commands.iter_mut().enumerate() {
+            let me = PlayerId::from_index(i);
+            if w.players[i].enabled && me.side == L {
+                let obs = Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
+                *c = left.act(&obs);
+            }
+        }
+        goalmine_engine::step(w, &commands, &mut touches);
+        if let Some(&t) = touches.0.first() {
+            return Some((t, w.ball.pos, w.ball.vel));
+        }
+        if w.play_mode != PlayMode::PlayOn {
+            break;
+        }
+    }
+    None
+}
+
+#[test]
+fn a_defender_tackling_at_its_byline_sends_the_ball_out_not_across_its_goal() {
+    // An attacker has the ball 3.5 m from our goal line, 21.5 m wide of the
+    // goal; the defender beside it faces the line, the ball 1.3 m ahead of
+    // it (out of its kickable area, a ~0.9 tackle). Attackers wait upfield
+    // and at the near post for the cut-back; the goalie holds the middle of
+    // its goal. No attacker can be beaten to a ball tackled into the box or
+    // upfield; the ball played over the goal line or the touch line is safe
+    // (a corner or a throw-in: 27 of the 28 corners of the shared real logs
+    // came from such tackles).
+    let defender = pid(L, 2);
+    let attackers = [
+        Vec2::new(-49.6, -21.1),
+        Vec2::new(-49.2, -13.0),
+        Vec2::new(-44.0, -16.0),
+        Vec2::new(-42.0, -26.0),
+        Vec2::new(-38.0, -20.0),
+    ];
+    let mut players = vec![
+        (pid(L, 1), Vec2::new(-51.5, 0.0), 0.0),
+        (defender, Vec2::new(-47.7, -21.5), 180.0),
+        (pid(L, 4), Vec2::new(-40.0, -4.0), 180.0),
+    ];
+    players.extend(attackers.iter().zip([9, 7, 10, 11, 8]).map(|(&p, u)| (pid(R, u), p, 180.0)));
+    let mut w = world_with(quiet(Profile::v19()), &players);
+    goalmine_engine::trainer::place_ball(&mut w, Vec2::new(-49.0, -21.5), Vec2::ZERO);
+    let (touch, pos, vel) = first_touch_left_only(&mut w, 5).expect("someone touches the ball");
+    assert_eq!((touch.1, touch.2), (defender, "tackle"), "the defender tackles first");
+    // The ball's course, hand-computed (decay 0.94, no noise): it leaves the
+    // pitch away from the goal mouth, and passes no attacker within the
+    // distance an attacker covers (~1 m a cycle, plus its kickable area) by
+    // the time the ball gets level with it.
+    let decay = w.profile.server.ball_decay;
+    let (mut p, mut v, mut t) = (pos, vel, 1.0);
+    while p.x.abs() <= pitch::HALF_LENGTH && p.y.abs() <= pitch::HALF_WIDTH {
+        for a in &attackers[1..] {
+            assert!(p.dist(*a) > 1.2 + t, "attacker at {a:?} reaches the tackled ball at {p:?} (cycle {t}): velocity {vel:?}");
+        }
+        assert!(v.norm() > 0.1, "the ball stops on the pitch at {p:?}: velocity {vel:?}");
+        p += v;
+        v *= decay;
+        t += 1.0;
+    }
+    assert!(p.x > -pitch::HALF_LENGTH || p.y.abs() > w.profile.server.goal_half_width() + 3.0, "towards our goal: {p:?}");
+}
