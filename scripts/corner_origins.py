@@ -85,17 +85,10 @@ def _touches(f) -> list[dict]:
                         best = ((True, d), side, u, "body")
         if best is not None:
             _, side, u, kind = best
-            c = dict(players_by(players, side, u))
+            c = next(cols for s, v, cols in players if (s, v) == (side, u))
             out.append({"i": i, "side": side, "unum": u, "kind": kind, "px": float(c["x"][i - 1]), "py": float(c["y"][i - 1]),
                         "bx": float(bx[i - 1]), "by": float(by[i - 1]), "vx": float(bvx[i]), "vy": float(bvy[i])})
     return out
-
-
-def players_by(players, side, u):
-    for s, v, c in players:
-        if s == side and v == u:
-            return c.items()
-    raise KeyError((side, u))
 
 
 def _aim(t: dict, goal_x: float) -> str:
