@@ -3,6 +3,7 @@
 mod support;
 
 mod attack;
+mod defence;
 mod dribble;
 mod goalie;
 mod kick;
