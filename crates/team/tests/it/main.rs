@@ -2,6 +2,7 @@
 
 mod support;
 
+mod attack;
 mod defence;
 mod dribble;
 mod goalie;
