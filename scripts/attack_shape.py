@@ -8,7 +8,9 @@ Reads each log with `goalmine.logs.read` and prints, per match:
   attacking direction: rows x 17.5-25-32-38-44-52.5, columns |y| 0-5-10-15-20-25-30-40;
 * while the ball is 12-28 m from a goal in play: how many field players of the defending side stand
   within 22.5 m of their goal line (x beyond -30 in their own coordinates), in the centre (|y| < 12)
-  and wide; and how many attackers are inside the penalty area.
+  and wide; how many attackers are inside the penalty area; and how deep the defending side's
+  second-last player (its offside line, the goalie counted) stands: the share of frames with it
+  inside the penalty area's depth (16.5 m from the goal line) and its median distance from the line.
 
 A kick is a rise of a player's kick or tackle counter between two frames; the ball's position in the
 frame before is where it was kicked. Real helios-base and Cyrus2D logs against the engine's (`goalmine
@@ -46,6 +48,20 @@ def kick_heat(frames, half_length: float) -> np.ndarray:
     return heat
 
 
+def offside_depth(frames, half_length: float) -> np.ndarray:
+    """Distance from its goal line of the defending side's second-last player, per frame with the
+    ball 12-28 m from that goal in play."""
+    f = frames[frames["play_mode"] == "play_on"]
+    out = []
+    for side, sign in (("l", 1.0), ("r", -1.0)):
+        bx, by = sign * f["ball_x"].to_numpy(), sign * f["ball_y"].to_numpy()
+        d = np.hypot(bx + half_length, by)
+        sel = (d > 12.0) & (d < 28.0)
+        xs = np.stack([sign * f[f"{side}{u}_x"].to_numpy()[sel] for u in range(1, 12) if f"{side}{u}_x" in f])
+        out.append(np.sort(xs, axis=0)[1] + half_length)
+    return np.concatenate(out)
+
+
 def defence_shape(frames, half_length: float) -> tuple[int, float, float, float]:
     f = frames[frames["play_mode"] == "play_on"]
     rows = []
@@ -71,8 +87,10 @@ def main(paths: list[str]) -> None:
     half_length = dict(_core.pitch_geometry())["half_length"]
     heat = np.zeros((len(X_EDGES) - 1, len(Y_EDGES) - 1))
     shape = np.zeros(4)
+    depth = []
     for path in paths:
         frames = logs.read(path, lenient=True).frames
+        depth.append(offside_depth(frames, half_length))
         heat += kick_heat(frames, half_length)
         n, c, w, b = defence_shape(frames, half_length)
         shape += (n, c * n, w * n, b * n)
@@ -83,6 +101,10 @@ def main(paths: list[str]) -> None:
     n = max(shape[0], 1.0)
     print(f"ball 12-28 m from a goal ({shape[0] / m:.0f} frames per match): defenders within 22.5 m of their line "
           f"{shape[1] / n:.1f} central + {shape[2] / n:.1f} wide; attackers in the area {shape[3] / n:.1f}")
+    depth = np.concatenate(depth) if depth else np.zeros(0)
+    if depth.size:
+        print(f"  second-last defender: inside the area's depth in {np.mean(depth < 16.5):.0%} of those frames, "
+              f"median {np.median(depth):.1f} m from the goal line")
 
 
 if __name__ == "__main__":

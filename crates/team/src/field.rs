@@ -224,6 +224,11 @@ impl Team {
                 let opp = s.pl[o].pos;
                 let to_goal = OWN_GOAL - opp;
                 target = opp + to_goal * (1.8 / to_goal.norm().max(1e-6));
+                if formation::role(unum) == Role::Defender {
+                    // A defender marks a runner in front of the line from the
+                    // line, in his lane: stepping out to him would open the area.
+                    target.x = target.x.min(formation::back_line(s.seen_ball.dist(OWN_GOAL)));
+                }
             }
         }
         if attacking && formation::role(unum) == Role::Forward {

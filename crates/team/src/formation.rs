@@ -60,11 +60,35 @@ pub fn home(unum: u8, ball: Vec2, offside_line: f64, attacking: bool) -> Vec2 {
     if role(unum) == Role::Defender && ball_x < -30.0 {
         x = x.max(-47.0).min(ball_x + 6.0).max(-48.0);
     }
+    let mut y = by * 0.8 + 0.4 * ball_y;
+    if role(unum) == Role::Defender {
+        let goal = Vec2::new(-pitch::HALF_LENGTH, 0.0);
+        let d = Vec2::new(ball_x, ball_y).dist(goal);
+        // Winning the ball near our goal the line steps out a little, not
+        // the whole way up: the ball is not yet out of danger.
+        x = x.min(back_line(d) + if attacking { 8.0 } else { 0.0 });
+        // Near our goal the back four narrow to the width of the area and
+        // slide to the ball's side, so the runners in it are covered.
+        let w = ((40.0 - d) / 10.0).clamp(0.0, 1.0);
+        let compact = (by * 0.5 + 0.35 * ball_y).clamp(-18.0, 18.0);
+        y += w * (compact - y);
+    }
     if role(unum) != Role::Goalie {
         x = x.min(offside_line - 0.8);
     }
-    let y = (by * 0.8 + 0.4 * ball_y).clamp(-pitch::HALF_WIDTH + 2.0, pitch::HALF_WIDTH - 2.0);
+    let y = y.clamp(-pitch::HALF_WIDTH + 2.0, pitch::HALF_WIDTH - 2.0);
     Vec2::new(x, y)
+}
+
+/// The deepest x the back line holds with the ball `d` metres from our goal:
+/// real defences (helios-base, Cyrus2D logs) drop into the penalty area as
+/// the ball nears it, their last field player a median 6.5 m from the goal
+/// line while the ball is 12-28 m out, so attackers must enter the area to
+/// stay onside. Further out the line climbs faster, meeting the ball-shift
+/// home spots around 40 m.
+pub fn back_line(d: f64) -> f64 {
+    let depth = if d <= 30.0 { (0.35 * d).max(4.5) } else { 10.5 + 0.9 * (d - 30.0) };
+    -pitch::HALF_LENGTH + depth
 }
 
 /// Kick-off line-up in the own half; `kicker` the side that kicks off is ours.
@@ -87,5 +111,31 @@ pub fn kick_off(unum: u8, ours: bool) -> Vec2 {
             }
         }
         _ => Vec2::new(-1.5, 18.0),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// With the ball on the wing 25 m from our goal the back four hold a
+    /// line inside (or at the edge of) the penalty area and within its
+    /// width, also when we are about to win the ball: real defences keep
+    /// the area covered until the ball is out of danger.
+    #[test]
+    fn near_our_goal_the_back_four_stand_in_the_area() {
+        let ball = Vec2::new(-32.0, 15.0);
+        assert!((ball.dist(Vec2::new(-pitch::HALF_LENGTH, 0.0)) - 25.4).abs() < 0.1);
+        let area_x = -pitch::HALF_LENGTH + pitch::PENALTY_AREA_LENGTH;
+        for attacking in [false, true] {
+            for unum in 2..=5 {
+                let h = home(unum, ball, 0.0, attacking);
+                assert!(h.x <= area_x + 0.5, "defender {unum} (attacking {attacking}) at x {:.1}", h.x);
+                assert!(h.y.abs() < pitch::PENALTY_AREA_WIDTH / 2.0, "defender {unum} (attacking {attacking}) at y {:.1}", h.y);
+            }
+        }
+        // Far from our goal the line is where it was: the ball-shift spots.
+        let h = home(3, Vec2::new(10.0, 0.0), 30.0, false);
+        assert!((h.x - (-26.0 + 5.5)).abs() < 1e-9);
     }
 }
