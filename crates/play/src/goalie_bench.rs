@@ -223,13 +223,31 @@ pub fn bench_goalie(
     })
 }
 
-/// A team's player as an engine client.
-struct TeamClient(Team);
+/// A team's player as an engine client (its last command kept for a trace).
+struct TeamClient(Team, ClientCommand);
 
 impl Client for TeamClient {
     fn act(&mut self, obs: &Observation<'_>) -> ClientCommand {
-        self.0.act(obs)
+        self.1 = self.0.act(obs);
+        self.1
     }
+}
+
+/// One cycle of a traced shot, after the kick (the left goal's frame):
+/// the ball and the goalie as the cycle's frame shows them, and the command
+/// the goalie sent in the cycle that led to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TraceStep {
+    /// Cycles since the frame that first shows the kicked ball (0: that frame).
+    pub t: u32,
+    pub ball: Vec2,
+    pub ball_vel: Vec2,
+    pub goalie: Vec2,
+    pub goalie_vel: Vec2,
+    /// Body direction (deg).
+    pub goalie_body: f64,
+    /// The command that moved the goalie into this frame (None at t = 0: the kick's own cycle).
+    pub command: Option<BodyCommand>,
 }
 
 /// The shooter: one full kick straight ahead when told, nothing otherwise.
@@ -283,12 +301,31 @@ impl EventSink for GoalieTouches {
     }
 }
 
-fn one_shot(
+fn one_shot(preset: &Preset, profile: &Profile, config: &GoalieBenchConfig, distance: f64, k: u64) -> Result<BenchShot, MatchError> {
+    one_shot_traced(preset, profile, config, distance, k, None)
+}
+
+/// Shot `index` of the benchmark (its place in the run: `distances[index /
+/// shots]`), played again with every cycle after the kick recorded: what
+/// the goalie did next to what the bound allowed it.
+pub fn trace_goalie_shot(preset: &Preset, config: &GoalieBenchConfig, index: usize) -> Result<(BenchShot, Vec<TraceStep>), MatchError> {
+    let mut profile = config.profile.clone();
+    profile.server.half_time = -1;
+    profile.server.use_offside = false;
+    profile.validate()?;
+    let distance = *config.distances.get(index / config.shots.max(1)).ok_or(MatchError::Zero { what: "distances" })?;
+    let mut trace = Vec::new();
+    let shot = one_shot_traced(preset, &profile, config, distance, index as u64, Some(&mut trace))?;
+    Ok((shot, trace))
+}
+
+fn one_shot_traced(
     preset: &Preset,
     profile: &Profile,
     config: &GoalieBenchConfig,
     distance: f64,
     k: u64,
+    mut trace: Option<&mut Vec<TraceStep>>,
 ) -> Result<BenchShot, MatchError> {
     let shot_seed =
         config.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ k.wrapping_mul(0xD1B5_4A32_D192_ED03);
@@ -320,7 +357,7 @@ fn one_shot(
     trainer::place_player(&mut world, keeper, mirror(side, goal + Vec2::new(1.0, 0.0)), Vec2::ZERO, facing);
     trainer::change_mode(&mut world, PlayMode::PlayOn, &mut ());
 
-    let mut goalie = TeamClient(Team::new(side, preset, rng.next_u64()));
+    let mut goalie = TeamClient(Team::new(side, preset, rng.next_u64()), ClientCommand::NONE);
     let mut shooter = Shooter { kick: false };
     let mut frame = Frame::empty();
     let fresh = || GoalieTouches { goalie: keeper, caught: false, touched: false };
@@ -360,8 +397,17 @@ fn one_shot(
         mover.body = goalmine_core::normalize_angle(std::f64::consts::PI - mover.body);
     }
     let catch_cycle = model.first_catch_cycle(&mover, path, -pitch::HALF_LENGTH, |b| pitch::in_penalty_area(b, -1.0, 0.0));
+    let mut record = |w: &World, t: u32, command: Option<BodyCommand>| {
+        if let Some(out) = trace.as_deref_mut() {
+            let g = w.player(keeper);
+            let body = if side == Side::Left { g.body } else { goalmine_core::normalize_angle(std::f64::consts::PI - g.body) }.to_degrees();
+            out.push(TraceStep { t, ball: mirror(side, w.ball.pos), ball_vel: mirror(side, w.ball.vel), goalie: mirror(side, g.pos), goalie_vel: mirror(side, g.vel), goalie_body: body, command });
+        }
+    };
+    record(&world, 0, None);
 
     let mut outcome = None;
+    let mut t = 0;
     for _ in 0..FLIGHT_CYCLES {
         if world.play_mode.is_goal() {
             outcome = Some(BenchOutcome::Goal);
@@ -375,6 +421,8 @@ fn one_shot(
             break;
         }
         cycle(&mut world, &mut frame, (keeper, &mut goalie), (kicker, &mut shooter), &mut touches);
+        t += 1;
+        record(&world, t, goalie.1.body);
     }
     let outcome = outcome.unwrap_or(if touches.caught {
         BenchOutcome::Caught

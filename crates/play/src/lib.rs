@@ -34,7 +34,7 @@ pub use config::{LogOptions, MatchConfig, MatchSeeds};
 pub use error::MatchError;
 pub use intent::{intent_features, planned_velocity};
 pub use live::LiveMiner;
-pub use goalie_bench::{bench_goalie, BenchOutcome, BenchShot, DistanceSummary, GoalieBenchConfig, GoalieBenchReport};
+pub use goalie_bench::{bench_goalie, trace_goalie_shot, BenchOutcome, BenchShot, DistanceSummary, GoalieBenchConfig, GoalieBenchReport, TraceStep};
 pub use experiment::{paired_schedule, play_experiment, ExperimentConfig, ExperimentRow, ScheduledMatch};
 pub use runner::{max_steps, play_match, play_preset_match, MatchObserver, MatchResult, MatchStart, KICK_OFF_DELAY};
 pub use stats::TeamStats;

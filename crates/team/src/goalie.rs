@@ -43,6 +43,24 @@ const SET_NEAR: f64 = 2.0;
 const SET_SETTLE: f64 = 0.5;
 /// Slower than this (m/cycle) the goalie counts as set.
 const SET_SPEED: f64 = 0.1;
+/// A shot met with the ball this deep (m) inside the catch region is safe
+/// from the noise of its last steps (a full shot moves up to ~0.15 m a step
+/// off its seen path, rcss-physics 3); deeper counts no more, and the
+/// earliest such point is taken.
+const DEEP_ENOUGH: f64 = 0.5;
+/// How far outside its reach (m) a shot the goalie cannot reach in time may
+/// pass for it still to go for the nearest point.
+const PASS_BY: f64 = 1.5;
+
+/// Where and when the goalie meets the ball: path point `point`, `cycles`
+/// from now, to be at least `inset` m inside the catch region (negative:
+/// the nearest it can pass).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Meeting {
+    point: Vec2,
+    cycles: usize,
+    inset: f64,
+}
 
 /// A guard point and the body direction (rad) to wait in.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,7 +102,10 @@ impl Team {
         let me = self.sit.pl[k];
         let ball = self.sit.ball;
         let skill = self.skill.goalie_skill.clamp(0.0, 1.0);
-        let in_area = pitch::in_penalty_area(ball, -1.0, -0.3);
+        // Inside the area with a margin for the ball's noise on its field
+        // sides; up to the goal line itself (a ball behind it is a goal or
+        // out before any catch, and a shot is often caught on the line).
+        let in_area = pitch::in_penalty_area(Vec2::new(ball.x.max(-pitch::HALF_LENGTH + 0.3), ball.y), -1.0, -0.3);
         let ban = sp.catch_ban_cycle.max(0) as u64;
         let ban_ok = self.mem.catch_attempt.is_none_or(|c| self.mem.cycle > c + ban);
         let may_catch = in_area && !self.mem.back_pass_risk;
@@ -120,10 +141,11 @@ impl Team {
         // goals a match, `goalmine compare` strong/elite, 40 matches, seed 101).
         let set = self.sit.opp_can_kick && self.sit.goalie_t > 1 && self.sit.seen_ball.dist(OWN_GOAL) < SET_RANGE;
         if shot || (!set && self.sit.goalie_t <= self.sit.our_t) || loose {
-            let radius = if may_catch { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
-            if let Some((point, cycles)) = self.goalie_meeting_point(k, radius, shot) {
+            // A shot is met inside the area (the meeting point is), wherever the ball is now.
+            let radius = if may_catch || (shot && !self.mem.back_pass_risk) { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
+            if let Some(meet) = self.goalie_meeting_point(k, radius, shot) {
                 let power = self.dash_power(obs, k, 100.0 * (0.6 + 0.4 * skill), true);
-                return self.goalie_run(obs, k, point, cycles, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
+                return self.goalie_run(obs, k, meet, power, radius).or_else(|| self.face(k, self.sit.seen_ball, 20.0));
             }
         }
         if set {
@@ -166,72 +188,57 @@ impl Team {
         Some(BodyCommand::Dash { power, dir })
     }
 
-    /// The earliest point of the seen ball path inside the penalty area
-    /// that the goalie has inside its catch region in time (turns, angled
-    /// dashes and the catch directions counted as the reach bound counts
-    /// them), and the cycles it has to get there.
-    /// Against a shot it prefers the first point it reaches with a cycle to
-    /// spare (the model is exact only for a perfect run), if there is one,
-    /// and keeps the point it chose while the new path still passes it in
-    /// time: a run re-planned every cycle turns after every small shift.
-    fn goalie_meeting_point(&mut self, k: usize, radius: f64, shot: bool) -> Option<(Vec2, usize)> {
+    /// Where and when to meet the seen ball, and the radius to run with:
+    /// the shot's point of the path inside the penalty area and in front of
+    /// the line that the goalie can have deepest inside its catch region in
+    /// time, by the plan the save bound counts ([`ReachModel::catch_depth`]:
+    /// turns, angled dashes and the catch directions), depth counted up to
+    /// `DEEP_ENOUGH` and the earliest point of the best; nowhere in time, the
+    /// point it passes nearest (the ball's noise may still bring it in).
+    /// Against a loose ball, the first point it reaches.
+    fn goalie_meeting_point(&self, k: usize, radius: f64, shot: bool) -> Option<Meeting> {
         let model = self.model.as_ref()?;
         let m = self.sit.pl[k].mover();
         let path = &self.sit.path[..self.sit.path_len];
-        let cycle = self.mem.cycle;
-        if let Some((kept, at)) = self.mem.goalie_target.filter(|_| shot) {
-            let held = (cycle <= at + 1).then(|| path.iter().enumerate().skip(1).take(MAX_CYCLES).find(|&(t, &b)| b.dist(kept) <= radius * 0.5 && model.plan_catch(&m, model.drift_point(&m, t), kept, radius * 0.5).is_some_and(|p| p.cycles as usize <= t))).flatten();
-            if let Some((t, _)) = held {
-                self.mem.goalie_target = Some((kept, cycle));
-                return Some((kept, t));
-            }
+        if !shot {
+            let found = path.iter().enumerate().skip(1).take(MAX_CYCLES).find(|&(t, &b)| pitch::in_penalty_area(b, -1.0, -0.5) && model.catch_plan_at(&m, b, t, radius, 0.0).is_some());
+            return found.map(|(t, &b)| Meeting { point: b, cycles: t, inset: 0.0 });
         }
-        // Against a shot: of the points it reaches in time, one with cycles
-        // to spare (up to two) first, then one it runs at without a turn,
-        // then the nearest (step into the path and wait rather than chase
-        // ever earlier points out of the goal).
-        let mut best: Option<(i32, f64, Vec2, usize)> = None;
-        let me = self.sit.pl[k];
+        // Margin of a point: its depth in the region, and its distance in front
+        // of the line (a ball caught there must not cross first).
+        let mut best: Option<(f64, Vec2, usize)> = None;
         for (t, &b) in path.iter().enumerate().skip(1).take(MAX_CYCLES) {
-            if !pitch::in_penalty_area(b, -1.0, -0.5) {
+            let gap = b.x + pitch::HALF_LENGTH;
+            if gap <= 0.0 {
+                break;
+            }
+            if !pitch::in_penalty_area(b, -1.0, 0.0) {
                 continue;
             }
-            // From where its drift leaves it at cycle t: the drift to rest
-            // would put a goalie on the run past a ball that passes it soon.
-            let Some(plan) = model.plan_catch(&m, model.drift_point(&m, t), b, radius).filter(|p| p.cycles as usize <= t) else { continue };
-            if !shot {
-                self.mem.goalie_target = None;
-                return Some((b, t));
-            }
-            let spare = (t - plan.cycles as usize).min(2) as i32;
-            let score = 2 * spare + (plan.turns == 0) as i32;
-            let dist = me.pos.dist(b);
-            if best.is_none_or(|(s, d, _, _)| score > s || (score == s && dist < d)) {
-                best = Some((score, dist, b, t));
+            let Some((depth, _)) = model.catch_depth(&m, b, t, radius, PASS_BY) else { continue };
+            let margin = depth.min(gap).min(DEEP_ENOUGH);
+            if best.is_none_or(|(top, _, _)| margin > top + 1e-3) {
+                best = Some((margin, b, t));
             }
         }
-        if let Some((_, _, b, t)) = best {
-            self.mem.goalie_target = Some((b, cycle));
-            return Some((b, t));
-        }
-        self.mem.goalie_target = None;
-        // Not in time anywhere: throw itself at the point where the ball crosses the line.
-        path.iter().enumerate().find(|(_, b)| b.x < -pitch::HALF_LENGTH + 1.0).map(|(t, &b)| (b, t))
+        let (margin, b, t) = best?;
+        // Run to have the ball as deep as it can, at most `DEEP_ENOUGH`.
+        Some(Meeting { point: b, cycles: t, inset: margin })
     }
 
-    /// One step of a run to have `point` inside the catch region in
-    /// `cycles` cycles, as the reach model's fastest plan runs it (the ball
-    /// well inside, at half the radius, when that is in time): a dash at the
-    /// plan's end point (v19's angled dash, the body kept where it is) when
-    /// no turn pays, else a turn to the plan's body direction. None when the
-    /// ball will be inside the region already.
-    fn goalie_run(&self, obs: &Observation<'_>, k: usize, point: Vec2, cycles: usize, power: f64, radius: f64) -> Option<BodyCommand> {
+    /// One step of the run that has `point` within `radius` of the goalie
+    /// (inside its catch region) in `cycles` cycles, as the reach model's
+    /// fastest plan runs it: a dash at the plan's end point (v19's angled
+    /// dash, the body kept where it is) when no turn pays, else a turn to
+    /// the plan's body direction; the push cut to land on the end point (the
+    /// radius already keeps the ball as deep inside as there is time for).
+    /// None when the ball will be inside the region already.
+    fn goalie_run(&self, obs: &Observation<'_>, k: usize, meet: Meeting, power: f64, radius: f64) -> Option<BodyCommand> {
+        let Meeting { point, cycles, inset } = meet;
         let me = self.sit.pl[k];
         let model = self.model.as_ref()?;
         let m = me.mover();
-        let from = model.drift_point(&m, cycles);
-        let deep = model.plan_catch(&m, from, point, radius * 0.5).filter(|p| p.cycles as usize <= cycles);
-        let plan = deep.or_else(|| model.plan_catch(&m, from, point, radius))?;
+        let plan = model.catch_plan_at(&m, point, cycles, radius, inset).or_else(|| model.plan_catch(&m, model.drift_point(&m, cycles), point, radius))?;
         if plan.cycles == 0 {
             return None;
         }
@@ -248,11 +255,8 @@ impl Team {
         let dir = if obs.profile.rules.dash_with_direction { normalize_angle(to.angle() - me.body) } else { 0.0 };
         let sp = &obs.profile.server;
         let rate = model.motion(me.player_type).dash_rate(dir).max(1e-3);
-        // Full power, unless one dash lands on the end point of a run that
-        // has the ball well inside (on the rim, the ball's noise decides:
-        // better pass the end point, nearer the path).
         let per_power = rate * pt.dash_power_rate * me.effort;
-        let power = if deep.is_some() { power.min(to.norm() / per_power.max(1e-9)).max(1.0) } else { power };
+        let power = power.min(to.norm() / per_power.max(1e-9)).max(1.0);
         let step = sp.dash_angle_step.max(1e-3);
         Some(BodyCommand::Dash { power, dir: (dir.to_degrees() / step).round() * step })
     }

@@ -375,6 +375,13 @@ impl ReachModel {
     /// of [`Self::plan_run`] with the ball straight ahead. None beyond
     /// `MAX_CYCLES`.
     pub fn plan_catch(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<CatchPlan> {
+        let back = self.motion(m.player_type).catch_back.min(radius);
+        self.plan_catch_cut(m, from, target, radius, back)
+    }
+
+    /// [`Self::plan_catch`] into the region of radius `radius` cut `back` m
+    /// behind the body's centre (negative: in front of it).
+    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64) -> Option<CatchPlan> {
         let t = self.motion(m.player_type);
         let to = target - from;
         let dist = to.norm();
@@ -384,7 +391,9 @@ impl ReachModel {
             let end = if dist > radius { target - to * (radius / dist) } else { from };
             return Some(CatchPlan { turns: plan.turns, body, end, cycles: plan.cycles });
         }
-        let back = t.catch_back.min(radius);
+        if back <= -radius {
+            return None;
+        }
         let rim_y = (radius * radius - back * back).max(0.0).sqrt();
         let scale = (m.effort / t.effort_max).clamp(0.1, 1.0);
         let diff = normalize_angle(to.angle() - m.body);
@@ -484,14 +493,62 @@ impl ReachModel {
         None
     }
 
+    /// The fastest catch plan that has path point `target` (the ball after
+    /// `cycles` steps) at least `inset` m inside the catch region of radius
+    /// `radius` by then (negative: at most that far outside), from where the
+    /// player's drift leaves it at that cycle ([`Self::drift_point`]: exact
+    /// below the speed cap); None if no plan is in time. At `cycles` = 0
+    /// only a ball inside the region now counts (a catch in the next cycle's
+    /// command, before anything moves).
+    pub fn catch_plan_at(&self, m: &Mover, target: Vec2, cycles: usize, radius: f64, inset: f64) -> Option<CatchPlan> {
+        let motion = self.motion(m.player_type);
+        let (r, back) = (radius - inset, motion.catch_back.min(radius) - inset);
+        if r <= 0.0 {
+            return None;
+        }
+        if cycles == 0 {
+            return in_catch_region((target - m.pos).rotate(-m.body), r, back).then_some(CatchPlan { turns: 0, body: m.body, end: m.pos, cycles: 0 });
+        }
+        let from = self.drift_point(m, cycles);
+        let scale = (m.effort / motion.effort_max).clamp(0.1, 1.0);
+        let bound = motion.dash_table[cycles.min(MAX_CYCLES)] * scale + r;
+        if from.dist_sq(target) > bound * bound {
+            return None;
+        }
+        self.plan_catch_cut(m, from, target, r, back).filter(|p| p.cycles as usize <= cycles)
+    }
+
+    /// How deep (m) inside the catch region of radius `radius` the player can
+    /// have path point `target` after `cycles` cycles: the largest inset
+    /// (to 1 cm, at most `radius`) for which [`Self::catch_plan_at`] has a
+    /// plan, and that plan. Negative down to `-beyond`: the ball passes that
+    /// far outside at best. None if farther still. A ball deeper inside
+    /// survives more of the movement noise the goalie cannot see before the
+    /// catch (rcss-physics 3: up to `ball_rand * |v|` a step).
+    pub fn catch_depth(&self, m: &Mover, target: Vec2, cycles: usize, radius: f64, beyond: f64) -> Option<(f64, CatchPlan)> {
+        let mut plan = self.catch_plan_at(m, target, cycles, radius, -beyond)?;
+        let (mut lo, mut hi) = (-beyond, radius);
+        while hi - lo > 0.01 {
+            let mid = 0.5 * (lo + hi);
+            match self.catch_plan_at(m, target, cycles, radius, mid) {
+                Some(p) => {
+                    lo = mid;
+                    plan = p;
+                }
+                None => hi = mid,
+            }
+        }
+        Some((lo, plan))
+    }
+
     /// The physics bound of a save: the first cycle `t` at which a goalie
     /// moving as `m` (same frame as the ball) could have the ball inside its
     /// catch region (stretch included: the far corner of the catch
-    /// rectangle, within the catch directions, [`Self::plan_catch`]) at a
-    /// point of `path` (`path[t]` = the ball after `t` steps) that is still
-    /// in front of the goal line `line_x` and for which `catchable(point)`
-    /// holds (the goalie's penalty area). None if the ball crosses the line
-    /// (or the path ends) first.
+    /// rectangle, within the catch directions, [`Self::catch_plan_at`], the
+    /// plan the goalie runs) at a point of `path` (`path[t]` = the ball after
+    /// `t` steps) that is still in front of the goal line `line_x` and for
+    /// which `catchable(point)` holds (the goalie's penalty area). None if
+    /// the ball crosses the line (or the path ends) first.
     pub fn first_catch_cycle(
         &self,
         m: &Mover,
@@ -499,25 +556,13 @@ impl ReachModel {
         line_x: f64,
         catchable: impl Fn(Vec2) -> bool,
     ) -> Option<u32> {
-        let motion = self.motion(m.player_type);
-        let (reach, back) = (motion.catch_reach, motion.catch_back);
-        let scale = (m.effort / motion.effort_max).clamp(0.1, 1.0);
-        let from = self.inertia_point(m);
+        let reach = self.motion(m.player_type).catch_reach;
         let ahead = |b: Vec2| (b.x - line_x) * line_x.signum() < 0.0;
         for (t, &b) in path.iter().enumerate() {
             if !ahead(b) {
                 return None;
             }
-            if !catchable(b) {
-                continue;
-            }
-            let reached = if t == 0 {
-                in_catch_region((b - m.pos).rotate(-m.body), reach, back)
-            } else {
-                let bound = motion.dash_table[t.min(MAX_CYCLES)] * scale + reach;
-                from.dist_sq(b) <= bound * bound && self.plan_catch(m, from, b, reach).is_some_and(|p| p.cycles as usize <= t)
-            };
-            if reached {
+            if catchable(b) && self.catch_plan_at(m, b, t, reach, 0.0).is_some() {
                 return Some(t as u32);
             }
         }

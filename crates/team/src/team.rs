@@ -72,8 +72,6 @@ pub(crate) struct Memory {
     pub tackles: [u32; 22],
     /// The goalie's last guard point and the ball it was worked out for.
     pub guard: Option<crate::goalie::Guard>,
-    /// The point the goalie runs at against a shot, and the team cycle it last held.
-    pub goalie_target: Option<(Vec2, u64)>,
 }
 
 /// One side's players.
