@@ -48,7 +48,11 @@ fn main() {
             }
             let catches = trace.iter().filter(|s| matches!(s.command, Some(goalmine_core::BodyCommand::Catch { .. }))).count();
             let first = trace.iter().find(|s| s.command.is_some()).and_then(|s| s.command).map(|c| format!("{c:?}").chars().take(4).collect::<String>()).unwrap_or_default();
-            println!("{i} depth {lo:.3} outcome {} catch_cmds {catches} first {first} cycle {:?} ball_cycles {:?}", shot.outcome.name(), shot.catch_cycle, shot.ball_cycles);
+            // The same bound on the ball the server really moved (its noise
+            // known in advance: no goalie can do better than this oracle).
+            let real: Vec<Vec2> = trace.iter().map(|s| s.ball).collect();
+            let oracle = model.first_catch_cycle(&mover, &real, -pitch::HALF_LENGTH, |b| pitch::in_penalty_area(b, -1.0, 0.0));
+            println!("{i} depth {lo:.3} oracle {oracle:?} outcome {} catch_cmds {catches} first {first} cycle {:?} ball_cycles {:?}", shot.outcome.name(), shot.catch_cycle, shot.ball_cycles);
             continue;
         }
         let c = shot.catch_cycle.unwrap_or(0) as usize;

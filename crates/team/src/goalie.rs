@@ -47,7 +47,9 @@ const SET_SPEED: f64 = 0.1;
 /// from the noise of its last steps (a full shot moves up to ~0.15 m a step
 /// off its seen path, rcss-physics 3); deeper counts no more, and the
 /// earliest such point is taken.
-const DEEP_ENOUGH: f64 = 0.5;
+const DEEP_ENOUGH: f64 = 0.9;
+/// How far behind the line (m) a point of the seen path may be to be met.
+const LINE_SLACK: f64 = 0.5;
 /// How far outside its reach (m) a shot the goalie cannot reach in time may
 /// pass for it still to go for the nearest point.
 const PASS_BY: f64 = 1.5;
@@ -208,11 +210,13 @@ impl Team {
         // of the line (a ball caught there must not cross first).
         let mut best: Option<(f64, Vec2, usize)> = None;
         for (t, &b) in path.iter().enumerate().skip(1).take(MAX_CYCLES) {
+            // A point just behind the line counts, its gap negative: the
+            // ball's noise may yet keep it in front there.
             let gap = b.x + pitch::HALF_LENGTH;
-            if gap <= 0.0 {
+            if gap < -LINE_SLACK {
                 break;
             }
-            if !pitch::in_penalty_area(b, -1.0, 0.0) {
+            if !pitch::in_penalty_area(Vec2::new(b.x.max(-pitch::HALF_LENGTH), b.y), -1.0, 0.0) {
                 continue;
             }
             let Some((depth, _)) = model.catch_depth(&m, b, t, radius, PASS_BY) else { continue };
@@ -449,17 +453,24 @@ fn best_catch(sp: &ServerParams, stretch: f64, me: Vec2, body: f64, ball: Vec2) 
     Some((dir.clamp(lo, hi), chance))
 }
 
+/// How far (m) one step's movement noise may shift a full shot against a
+/// goalie at full speed (rcss-physics 3: up to `rand * |v|` each, for the
+/// ball and for the player): what a plan made a cycle ahead cannot see.
+fn noise_inset(sp: &ServerParams) -> f64 {
+    sp.ball_rand * sp.ball_speed_max + sp.player_rand * sp.player_speed_max
+}
+
 /// Slack (cycles) of a goalie moving as `m` against the ball path `path`
 /// (`path[t]` after `t` steps from the kick): the most cycles it has to
 /// spare at any point of the path in front of the line, less the cycle
 /// the kick itself takes to be seen. Negative: it is late by that much.
-fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64) -> i32 {
+fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64, inset: f64) -> i32 {
     let mut best = -(MAX_CYCLES as i32);
     for (t, &b) in path.iter().enumerate().skip(1) {
         if b.x <= -pitch::HALF_LENGTH {
             break;
         }
-        let c = model.cycles_to_catch(m, b, reach) as i32;
+        let c = model.cycles_to_catch(m, b, reach, inset) as i32;
         best = best.max(t as i32 - 1 - c);
         if best >= GUARD_SLACK_CAP {
             break;
@@ -502,7 +513,9 @@ fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, sk
         let v = to / to.norm().max(1e-9) * speed;
         lens[i] = model.ball_path(ball, v, bounds, &mut paths[i]);
     }
-    let slacks = |m: &Mover| -> [i32; 5] { std::array::from_fn(|i| cover_slack(model, m, &paths[i][..lens[i]], reach)) };
+    // Covered means with the ball a step's noise inside the catch region.
+    let inset = noise_inset(sp);
+    let slacks = |m: &Mover| -> [i32; 5] { std::array::from_fn(|i| cover_slack(model, m, &paths[i][..lens[i]], reach, inset)) };
     let mover = |p: Vec2, body: f64| Mover { pos: p, vel: Vec2::ZERO, body, player_type: me.player_type, effort: me.effort };
     // The worst target first, then the average, each capped: a covered
     // target earns nothing more.

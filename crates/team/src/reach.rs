@@ -452,9 +452,11 @@ impl ReachModel {
     }
 
     /// Cycles to have `target` inside the catch region of radius `radius` ([`Self::plan_catch`], capped at `MAX_CYCLES`).
-    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64) -> u32 {
+    /// `inset`: the ball at least that far inside the region (as [`Self::catch_plan_at`] counts it).
+    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64) -> u32 {
         let from = self.inertia_point(m);
-        self.plan_catch(m, from, target, radius).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+        let back = self.motion(m.player_type).catch_back.min(radius) - inset;
+        self.plan_catch_cut(m, from, target, radius - inset, back).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
     }
 
     /// Cycles to have `target` within `radius` with turns and angled dashes
