@@ -43,11 +43,6 @@ const SET_NEAR: f64 = 2.0;
 const SET_SETTLE: f64 = 0.5;
 /// Slower than this (m/cycle) the goalie counts as set.
 const SET_SPEED: f64 = 0.1;
-/// A shot met with the ball this deep (m) inside the catch region is safe
-/// from the noise of its last steps (a full shot moves up to ~0.15 m a step
-/// off its seen path, rcss-physics 3); deeper counts no more, and the
-/// earliest such point is taken.
-const DEEP_ENOUGH: f64 = 0.9;
 /// How far behind the line (m) a point of the seen path may be to be met.
 const LINE_SLACK: f64 = 0.5;
 /// How far outside its reach (m) a shot the goalie cannot reach in time may
@@ -194,9 +189,12 @@ impl Team {
     /// the shot's point of the path inside the penalty area and in front of
     /// the line that the goalie can have deepest inside its catch region in
     /// time, by the plan the save bound counts ([`ReachModel::catch_depth`]:
-    /// turns, angled dashes and the catch directions), depth counted up to
-    /// `DEEP_ENOUGH` and the earliest point of the best; nowhere in time, the
-    /// point it passes nearest (the ball's noise may still bring it in).
+    /// turns, angled dashes and the catch directions), the earliest of the
+    /// best (to 1 cm): the deeper the ball, the more of the movement noise
+    /// the goalie cannot see coming it survives (a full shot from 15 m
+    /// strays ~0.3 m off its seen path in 4 cycles, the goalie's own dashes
+    /// and turns 10 %). Nowhere in time, the point it passes nearest (the
+    /// noise may still bring the ball in).
     /// Against a loose ball, the first point it reaches.
     fn goalie_meeting_point(&self, k: usize, radius: f64, shot: bool) -> Option<Meeting> {
         let model = self.model.as_ref()?;
@@ -220,13 +218,13 @@ impl Team {
                 continue;
             }
             let Some((depth, _)) = model.catch_depth(&m, b, t, radius, PASS_BY) else { continue };
-            let margin = depth.min(gap).min(DEEP_ENOUGH);
-            if best.is_none_or(|(top, _, _)| margin > top + 1e-3) {
+            let margin = depth.min(gap);
+            if best.is_none_or(|(top, _, _)| margin > top + 0.01) {
                 best = Some((margin, b, t));
             }
         }
         let (margin, b, t) = best?;
-        // Run to have the ball as deep as it can, at most `DEEP_ENOUGH`.
+        // Run to have the ball as deep as it can.
         Some(Meeting { point: b, cycles: t, inset: margin })
     }
 
