@@ -733,6 +733,48 @@ mod tests {
     }
 
     #[test]
+    fn the_catch_depth_is_how_far_inside_the_region_the_best_run_has_the_ball() {
+        let (_, model) = model();
+        let t = model.motion(0);
+        // Facing +y at rest, the ball 2.0 m ahead after 2 cycles: two full
+        // dashes cover 0.6 + 1.44 m (accel 0.6, decay 0.4), so the ball is at
+        // best 0.56 m ahead: 1.30 - 0.56 = 0.74 m inside the rim (and 1.06 m
+        // in front of the back cut 0.5 m behind the centre).
+        let me = standing(Vec2::ZERO, 90.0);
+        let target = Vec2::new(0.0, 2.0);
+        let (depth, plan) = model.catch_depth(&me, target, 2, t.catch_reach, 1.0).expect("in time");
+        assert!((depth - (t.catch_reach - 0.56)).abs() < 0.011, "{depth} {plan:?}");
+        assert_eq!((plan.turns, plan.cycles), (0, 2), "{plan:?}");
+        // One dash leaves it 1.4 m ahead: 0.10 m outside the reach.
+        let (short, _) = model.catch_depth(&me, target, 1, t.catch_reach, 1.0).expect("within 1 m");
+        assert!((short - (t.catch_reach - 1.4)).abs() < 0.011, "{short}");
+        // The bound saves it from cycle 2 on, not at cycle 1.
+        assert!(model.catch_plan_at(&me, target, 1, t.catch_reach, 0.0).is_none());
+        assert!(model.catch_plan_at(&me, target, 2, t.catch_reach, 0.0).is_some());
+        // Behind the body's back the cut counts: a ball 0.45 m behind the
+        // centre is inside by 0.05 m, whatever the radius leaves.
+        let behind = Vec2::new(0.0, -0.45);
+        let (d0, _) = model.catch_depth(&me, behind, 0, t.catch_reach, 1.0).expect("inside now");
+        assert!((d0 - 0.05).abs() < 0.011, "{d0}");
+    }
+
+    #[test]
+    fn the_bound_starts_a_moving_goalie_from_its_drift_at_each_cycle() {
+        let (_, model) = model();
+        let t = model.motion(0);
+        // Drifting at 0.9 m/cycle towards -x, facing +x: after one cycle its
+        // drift leaves it at x = -0.9 (not at its drift to rest, -1.5), and one
+        // dash of 0.6 brings it to -0.3: a ball at x = 0.95 then is 1.25 m
+        // straight ahead, inside the reach. From the drift to rest it would
+        // be 2.45 m off, beyond a dash plus the reach (1.9 m).
+        let mut me = standing(Vec2::ZERO, 0.0);
+        me.vel = Vec2::new(-0.9, 0.0);
+        let path = [Vec2::new(10.0, 0.0), Vec2::new(0.95, 0.0)];
+        assert_eq!(model.first_catch_cycle(&me, &path, LINE, |_| true), Some(1));
+        assert!(model.inertia_point(&me).dist(path[1]) > t.dash_table[1] + t.catch_reach);
+    }
+
+    #[test]
     fn a_ball_straight_at_a_standing_goalie_is_saveable() {
         let (_, model) = model();
         let goalie = standing(Vec2::new(LINE + 1.0, 0.0), 0.0);

@@ -98,3 +98,32 @@ fn goalie_sets_against_an_attacker_with_the_ball_instead_of_charging_him() {
     }
     assert!(w.player(keeper).vel.norm() < 0.2, "not set at the end: {:?}", w.player(keeper).vel);
 }
+
+#[test]
+fn goalie_catches_a_shot_on_its_line_beside_it() {
+    // Quiet physics, by hand: the ball rolls straight at the goal along
+    // y = 4.0 at 2.5 m/cycle (decay 0.94): x = -45.29, -47.79, -50.14, -52.35
+    // (0.15 m in front of the line), then -54.43 (a goal). The goalie waits on
+    // its line at (-52.35, 2.85) facing +y: at frame 2 the ball is 2.49 m away
+    // (no dash or turn brings it within the 1.30 m reach), at frame 3 it is
+    // 1.15 m straight ahead, inside the 1.2 x 1.0 catch rectangle. The old
+    // goalie would not catch within 0.3 m of its line and let it in.
+    let profile = quiet(Profile::v19());
+    let keeper = pid(Side::Left, 1);
+    let mut w = world_with(profile, &[(keeper, Vec2::new(-52.35, 2.85), 90.0)]);
+    trainer::place_ball(&mut w, Vec2::new(-45.29, 4.0), Vec2::new(-2.5, 0.0));
+    let mut team = Team::new(Side::Left, &preset("elite").unwrap(), 3);
+    let mut frame = Frame::empty();
+    let mut tally = Tally::default();
+    let mut caught_at = None;
+    for c in 0..6 {
+        cycle(&mut w, &mut frame, &mut [&mut team], &mut tally);
+        if tally.catches[0] > 0 {
+            caught_at = Some(c);
+            break;
+        }
+    }
+    // The catch is the command sent on seeing frame 3 (the fourth cycle).
+    assert_eq!(caught_at, Some(3), "modes {:?}, goals {:?}", tally.modes, tally.goals);
+    assert_eq!(tally.goals, [0, 0]);
+}
