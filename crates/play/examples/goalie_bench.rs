@@ -1,5 +1,8 @@
 //! The goalie benchmark from the command line (the CLI is `goalmine bench goalie`):
 //! `cargo run --release -p goalmine-play --example goalie_bench -- PRESET SHOTS [SEED] [PROFILE] [left|right]`.
+//! Diagnostics: `NO_BALL_NOISE=1` / `NO_PLAYER_NOISE=1` run it without the
+//! ball's / the players' movement noise (ball_rand / player_rand = 0): the
+//! bound is noise-free, so this shows how much of a shortfall the noise makes.
 
 use goalmine_core::Profile;
 use goalmine_play::{bench_goalie, GoalieBenchConfig};
@@ -11,8 +14,12 @@ fn main() {
     let shots = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(100);
     let seed = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0);
     let mut profile = Profile::by_name(args.get(4).map_or("v19", |s| s.as_str())).expect("v19 or v11");
-    if std::env::var_os("NO_BALL_NOISE").is_some() { profile.server.ball_rand = 0.0; }
-    if std::env::var_os("NO_PLAYER_NOISE").is_some() { profile.server.player_rand = 0.0; }
+    if std::env::var_os("NO_BALL_NOISE").is_some() {
+        profile.server.ball_rand = 0.0;
+    }
+    if std::env::var_os("NO_PLAYER_NOISE").is_some() {
+        profile.server.player_rand = 0.0;
+    }
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut cfg = GoalieBenchConfig::new(profile, vec![10.0, 15.0, 20.0, 25.0, 30.0], shots, seed, workers);
     if args.get(5).is_some_and(|s| s == "right") {
