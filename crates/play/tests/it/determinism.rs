@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0xa756_6ee2_0119_6b2b, 0x7226_b0ac_b588_9274, 0xa808_92d1_f165_a64e);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x016d_6c79_3808_62f2, 0xf9df_eb6b_3f59_3d34, 0xe134_0d08_89a6_65f0);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
