@@ -1,7 +1,9 @@
 //! The goalie: stands where a full-power shot from the ball leaves the
 //! least of the goal uncovered (both posts reachable in time, by the
-//! dash/turn reach model), intercepts a shot at the earliest point of its
-//! path it can reach with its catch area, catches aimed at the ball, comes out
+//! dash/turn reach model), meets a shot at the point of its path it can have
+//! deepest inside its catch area in time (the save bound's own plan, so the
+//! ball's and its own movement noise least undo the catch), catches aimed at
+//! the ball up to its goal line, comes out
 //! for a loose ball it reaches before any attacker, sets (brakes to rest,
 //! facing the ball) rather than charge an attacker who has the ball in
 //! shooting range, never catches a back pass, clears or passes when it may
