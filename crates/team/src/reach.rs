@@ -375,6 +375,13 @@ impl ReachModel {
     /// of [`Self::plan_run`] with the ball straight ahead. None beyond
     /// `MAX_CYCLES`.
     pub fn plan_catch(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<CatchPlan> {
+        let back = self.motion(m.player_type).catch_back.min(radius);
+        self.plan_catch_cut(m, from, target, radius, back)
+    }
+
+    /// [`Self::plan_catch`] into the region of radius `radius` cut `back` m
+    /// behind the body's centre (negative: in front of it).
+    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64) -> Option<CatchPlan> {
         let t = self.motion(m.player_type);
         let to = target - from;
         let dist = to.norm();
@@ -384,7 +391,9 @@ impl ReachModel {
             let end = if dist > radius { target - to * (radius / dist) } else { from };
             return Some(CatchPlan { turns: plan.turns, body, end, cycles: plan.cycles });
         }
-        let back = t.catch_back.min(radius);
+        if back <= -radius {
+            return None;
+        }
         let rim_y = (radius * radius - back * back).max(0.0).sqrt();
         let scale = (m.effort / t.effort_max).clamp(0.1, 1.0);
         let diff = normalize_angle(to.angle() - m.body);
@@ -443,9 +452,11 @@ impl ReachModel {
     }
 
     /// Cycles to have `target` inside the catch region of radius `radius` ([`Self::plan_catch`], capped at `MAX_CYCLES`).
-    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64) -> u32 {
+    /// `inset`: the ball at least that far inside the region (as [`Self::catch_plan_at`] counts it).
+    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64) -> u32 {
         let from = self.inertia_point(m);
-        self.plan_catch(m, from, target, radius).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+        let back = self.motion(m.player_type).catch_back.min(radius) - inset;
+        self.plan_catch_cut(m, from, target, radius - inset, back).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
     }
 
     /// Cycles to have `target` within `radius` with turns and angled dashes
@@ -484,14 +495,62 @@ impl ReachModel {
         None
     }
 
+    /// The fastest catch plan that has path point `target` (the ball after
+    /// `cycles` steps) at least `inset` m inside the catch region of radius
+    /// `radius` by then (negative: at most that far outside), from where the
+    /// player's drift leaves it at that cycle ([`Self::drift_point`]: exact
+    /// below the speed cap); None if no plan is in time. At `cycles` = 0
+    /// only a ball inside the region now counts (a catch in the next cycle's
+    /// command, before anything moves).
+    pub fn catch_plan_at(&self, m: &Mover, target: Vec2, cycles: usize, radius: f64, inset: f64) -> Option<CatchPlan> {
+        let motion = self.motion(m.player_type);
+        let (r, back) = (radius - inset, motion.catch_back.min(radius) - inset);
+        if r <= 0.0 {
+            return None;
+        }
+        if cycles == 0 {
+            return in_catch_region((target - m.pos).rotate(-m.body), r, back).then_some(CatchPlan { turns: 0, body: m.body, end: m.pos, cycles: 0 });
+        }
+        let from = self.drift_point(m, cycles);
+        let scale = (m.effort / motion.effort_max).clamp(0.1, 1.0);
+        let bound = motion.dash_table[cycles.min(MAX_CYCLES)] * scale + r;
+        if from.dist_sq(target) > bound * bound {
+            return None;
+        }
+        self.plan_catch_cut(m, from, target, r, back).filter(|p| p.cycles as usize <= cycles)
+    }
+
+    /// How deep (m) inside the catch region of radius `radius` the player can
+    /// have path point `target` after `cycles` cycles: the largest inset
+    /// (to 1 cm, at most `radius`) for which [`Self::catch_plan_at`] has a
+    /// plan, and that plan. Negative down to `-beyond`: the ball passes that
+    /// far outside at best. None if farther still. A ball deeper inside
+    /// survives more of the movement noise the goalie cannot see before the
+    /// catch (rcss-physics 3: up to `ball_rand * |v|` a step).
+    pub fn catch_depth(&self, m: &Mover, target: Vec2, cycles: usize, radius: f64, beyond: f64) -> Option<(f64, CatchPlan)> {
+        let mut plan = self.catch_plan_at(m, target, cycles, radius, -beyond)?;
+        let (mut lo, mut hi) = (-beyond, radius);
+        while hi - lo > 0.01 {
+            let mid = 0.5 * (lo + hi);
+            match self.catch_plan_at(m, target, cycles, radius, mid) {
+                Some(p) => {
+                    lo = mid;
+                    plan = p;
+                }
+                None => hi = mid,
+            }
+        }
+        Some((lo, plan))
+    }
+
     /// The physics bound of a save: the first cycle `t` at which a goalie
     /// moving as `m` (same frame as the ball) could have the ball inside its
     /// catch region (stretch included: the far corner of the catch
-    /// rectangle, within the catch directions, [`Self::plan_catch`]) at a
-    /// point of `path` (`path[t]` = the ball after `t` steps) that is still
-    /// in front of the goal line `line_x` and for which `catchable(point)`
-    /// holds (the goalie's penalty area). None if the ball crosses the line
-    /// (or the path ends) first.
+    /// rectangle, within the catch directions, [`Self::catch_plan_at`], the
+    /// plan the goalie runs) at a point of `path` (`path[t]` = the ball after
+    /// `t` steps) that is still in front of the goal line `line_x` and for
+    /// which `catchable(point)` holds (the goalie's penalty area). None if
+    /// the ball crosses the line (or the path ends) first.
     pub fn first_catch_cycle(
         &self,
         m: &Mover,
@@ -499,25 +558,13 @@ impl ReachModel {
         line_x: f64,
         catchable: impl Fn(Vec2) -> bool,
     ) -> Option<u32> {
-        let motion = self.motion(m.player_type);
-        let (reach, back) = (motion.catch_reach, motion.catch_back);
-        let scale = (m.effort / motion.effort_max).clamp(0.1, 1.0);
-        let from = self.inertia_point(m);
+        let reach = self.motion(m.player_type).catch_reach;
         let ahead = |b: Vec2| (b.x - line_x) * line_x.signum() < 0.0;
         for (t, &b) in path.iter().enumerate() {
             if !ahead(b) {
                 return None;
             }
-            if !catchable(b) {
-                continue;
-            }
-            let reached = if t == 0 {
-                in_catch_region((b - m.pos).rotate(-m.body), reach, back)
-            } else {
-                let bound = motion.dash_table[t.min(MAX_CYCLES)] * scale + reach;
-                from.dist_sq(b) <= bound * bound && self.plan_catch(m, from, b, reach).is_some_and(|p| p.cycles as usize <= t)
-            };
-            if reached {
+            if catchable(b) && self.catch_plan_at(m, b, t, reach, 0.0).is_some() {
                 return Some(t as u32);
             }
         }
@@ -683,6 +730,48 @@ mod tests {
         let run = model.plan_run(&me, me.pos, Vec2::new(0.0, -3.0), t.catch_reach).expect("a run");
         assert_eq!((run.turns, plan.turns), (0, 1), "{run:?} {plan:?}");
         assert!(plan.cycles >= run.cycles, "{run:?} {plan:?}");
+    }
+
+    #[test]
+    fn the_catch_depth_is_how_far_inside_the_region_the_best_run_has_the_ball() {
+        let (_, model) = model();
+        let t = model.motion(0);
+        // Facing +y at rest, the ball 2.0 m ahead after 2 cycles: two full
+        // dashes cover 0.6 + 1.44 m (accel 0.6, decay 0.4), so the ball is at
+        // best 0.56 m ahead: 1.30 - 0.56 = 0.74 m inside the rim (and 1.06 m
+        // in front of the back cut 0.5 m behind the centre).
+        let me = standing(Vec2::ZERO, 90.0);
+        let target = Vec2::new(0.0, 2.0);
+        let (depth, plan) = model.catch_depth(&me, target, 2, t.catch_reach, 1.0).expect("in time");
+        assert!((depth - (t.catch_reach - 0.56)).abs() < 0.011, "{depth} {plan:?}");
+        assert_eq!((plan.turns, plan.cycles), (0, 2), "{plan:?}");
+        // One dash leaves it 1.4 m ahead: 0.10 m outside the reach.
+        let (short, _) = model.catch_depth(&me, target, 1, t.catch_reach, 1.0).expect("within 1 m");
+        assert!((short - (t.catch_reach - 1.4)).abs() < 0.011, "{short}");
+        // The bound saves it from cycle 2 on, not at cycle 1.
+        assert!(model.catch_plan_at(&me, target, 1, t.catch_reach, 0.0).is_none());
+        assert!(model.catch_plan_at(&me, target, 2, t.catch_reach, 0.0).is_some());
+        // Behind the body's back the cut counts: a ball 0.45 m behind the
+        // centre is inside by 0.05 m, whatever the radius leaves.
+        let behind = Vec2::new(0.0, -0.45);
+        let (d0, _) = model.catch_depth(&me, behind, 0, t.catch_reach, 1.0).expect("inside now");
+        assert!((d0 - 0.05).abs() < 0.011, "{d0}");
+    }
+
+    #[test]
+    fn the_bound_starts_a_moving_goalie_from_its_drift_at_each_cycle() {
+        let (_, model) = model();
+        let t = model.motion(0);
+        // Drifting at 0.9 m/cycle towards -x, facing +x: after one cycle its
+        // drift leaves it at x = -0.9 (not at its drift to rest, -1.5), and one
+        // dash of 0.6 brings it to -0.3: a ball at x = 0.95 then is 1.25 m
+        // straight ahead, inside the reach. From the drift to rest it would
+        // be 2.45 m off, beyond a dash plus the reach (1.9 m).
+        let mut me = standing(Vec2::ZERO, 0.0);
+        me.vel = Vec2::new(-0.9, 0.0);
+        let path = [Vec2::new(10.0, 0.0), Vec2::new(0.95, 0.0)];
+        assert_eq!(model.first_catch_cycle(&me, &path, LINE, |_| true), Some(1));
+        assert!(model.inertia_point(&me).dist(path[1]) > t.dash_table[1] + t.catch_reach);
     }
 
     #[test]

@@ -27,7 +27,9 @@ fn results_do_not_depend_on_the_number_of_workers() {
     for (i, m) in one.iter().enumerate() {
         assert_eq!(m.spec.index, i);
         assert_eq!((m.left.as_str(), m.right.as_str()), (teams[m.spec.left].name.as_str(), teams[m.spec.right].name.as_str()));
-        assert_eq!(m.result.cycles, 200);
+        // Full time may overrun by a cycle, as rcssserver's does (a goal or an
+        // offside in the last cycle: referee/clock.rs).
+        assert!((200..=201).contains(&m.result.cycles), "{} cycles", m.result.cycles);
         // A tournament match is the match of its seed.
         let alone = play_preset_match(&MatchConfig::new(short_profile(), m.spec.seed), &teams[m.spec.left], &teams[m.spec.right], &mut ()).unwrap();
         assert_eq!(alone, m.result);
