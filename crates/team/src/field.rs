@@ -134,23 +134,21 @@ pub(crate) fn box_runs(s: &Situation, carrier: Option<usize>) -> [Option<Vec2>; 
         s.pl[j].pos.dist(spots[spot]) + extra
     };
     // Every way of giving the spots to distinct runners (at most 4 * 3 * 2).
-    let mut best: Option<(f64, [Option<usize>; 3])> = None;
+    let mut best: Option<(f64, [usize; 3])> = None;
     for a in 0..n {
         for b in (0..n).filter(|&b| b != a) {
             for c in (0..n).filter(|&c| c != a && c != b) {
                 let pick = [runners[a], runners[b], runners[c]];
                 let total: f64 = (0..3).map(|i| cost(pick[i], i)).sum();
                 if best.is_none_or(|x| total < x.0 - 1e-9) {
-                    best = Some((total, pick.map(Some)));
+                    best = Some((total, pick));
                 }
             }
         }
     }
     if let Some((_, pick)) = best {
-        for (i, j) in pick.iter().enumerate() {
-            if let Some(j) = *j {
-                runs[j] = Some(spots[i]);
-            }
+        for (spot, j) in spots.into_iter().zip(pick) {
+            runs[j] = Some(spot);
         }
     }
     runs
