@@ -69,6 +69,16 @@ def test_cli_json_and_plot(runner: CliRunner, tmp_path: Path) -> None:
     assert plot.stat().st_size > 1000
 
 
+def test_cli_max_angle_reaches_the_tight_angles_beside_the_goal(runner: CliRunner) -> None:
+    result = runner.invoke(app, ["bench", "goalie", "--preset", "mid", "--distances", "12", "--shots", "20",
+                                 "--max-angle", "85", "--json"])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout.splitlines()[-1])["rows"][0]["shots"] == 20
+    wide = bench_goalie("mid", distances=[12.0], shots=40, seed=0, max_angle_deg=85.0)
+    assert wide.shots.angle_deg.abs().max() > 60.0 and wide.shots.angle_deg.abs().max() <= 85.0
+    assert runner.invoke(app, ["bench", "goalie", "--max-angle", "95"]).exit_code != 0
+
+
 def test_cli_rejects_bad_distances(runner: CliRunner) -> None:
     result = runner.invoke(app, ["bench", "goalie", "--distances", "ten"])
     assert result.exit_code != 0

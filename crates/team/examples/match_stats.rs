@@ -151,6 +151,10 @@ fn main() {
     // The ball's |y| in play_on by its distance to either goal (`goalmine compare`'s bins 10-15,
     // 15-20, 20-25, 25-30, 30-40 m): real attacks come down the wings.
     let mut near_goal_y: [Vec<f64>; 5] = Default::default();
+    // Play_on cycles with the ball beside the goal by the byline (within 6 m of a goal line,
+    // 5 < |y| < 22), and on a wing (|y| > 22), and all play_on cycles: real helios-base and
+    // Cyrus2D attacks run down the wings to the byline and shoot at the near post from there.
+    let (mut byline, mut wing, mut play_on) = (0u64, 0u64, 0u64);
     // Intents and goals by the ball's distance to the goal (5 m bins), by the detector's fate.
     let mut dist_goals = [[0u32; 2]; 8];
     for m in 0..n {
@@ -215,6 +219,9 @@ fn main() {
             if world.play_mode == PlayMode::PlayOn {
                 hist[((world.ball.pos.x + 55.0) / 10.0).clamp(0.0, 10.0) as usize] += 1;
                 let b = world.ball.pos;
+                play_on += 1;
+                byline += u64::from(b.x.abs() > goalmine_core::pitch::HALF_LENGTH - 6.0 && (5.0..22.0).contains(&b.y.abs()));
+                wing += u64::from(b.y.abs() >= 22.0);
                 for gx in [-goalmine_core::pitch::HALF_LENGTH, goalmine_core::pitch::HALF_LENGTH] {
                     let d = b.dist(goalmine_core::Vec2::new(gx, 0.0));
                     let bin = [10.0, 15.0, 20.0, 25.0, 30.0, 40.0].windows(2).position(|w| (w[0]..w[1]).contains(&d));
@@ -339,6 +346,8 @@ fn main() {
         })
         .collect();
     println!("median ball |y| (m) in play_on, ball 10-15/15-20/20-25/25-30/30-40 m from a goal: {}", medians.join(" / "));
+    let share = |c: u64| 100.0 * c as f64 / play_on.max(1) as f64;
+    println!("ball by the byline beside the goal {:.2} % of play_on cycles, on a wing (|y| > 22) {:.2} % (real 7.5 / 13.7)", share(byline), share(wing));
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();
     println!("per match: {}", modes.join(", "));

@@ -160,6 +160,9 @@ def bench_goalie_cmd(
     workers: Annotated[int | None, typer.Option(min=1, help="Shots run at once (default: every core).")] = None,
     side: Annotated[str, typer.Option(help="The goal the goalie defends: left or right (the same shots, mirrored).")] =
         "left",
+    max_angle: Annotated[float, typer.Option(min=0.0, max=89.0, help="Shots come from within this angle (deg) of the "
+                                             "goal axis; 80-85 adds the tight-angle shots from beside the goal "
+                                             "that real attacks end with.")] = 50.0,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON (one object per preset) instead of tables.")] = False,
     plot: Annotated[Path | None, typer.Option(help="Write a PNG plot of efficiency by distance to this file.")] = None,
 ) -> None:
@@ -177,7 +180,8 @@ def bench_goalie_cmd(
         for name in names:
             bar = display.add(f"{name}: {shots * len(ds)} shots", total=shots * len(ds))
             reports.append(run(lambda: bench_goalie(name, distances=ds, shots=shots, seed=seed, profile=profile,
-                                                    workers=n_workers, goalie_side=side, progress=bar)))
+                                                    workers=n_workers, goalie_side=side, max_angle_deg=max_angle,
+                                                    progress=bar)))
     if plot is not None:
         plot_goalie_bench(reports, plot)
     for report in reports:
@@ -185,7 +189,7 @@ def bench_goalie_cmd(
             typer.echo(json.dumps(report.to_dict()))
             continue
         place = report.goalie_depth().set_index("distance")
-        t = Table(title=f"goalie of {report.preset} ({report.profile}, {side} goal), seed {seed}")
+        t = Table(title=f"goalie of {report.preset} ({report.profile}, {side} goal, within {max_angle:g} deg), seed {seed}")
         for col in ("d (m)", "shots", "on target", "saveable", "saved", "goals", "caught", "cleared", "out",
                     "efficiency", "goalie depth / |y| (m)"):
             t.add_column(col, justify="right")
