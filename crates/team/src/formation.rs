@@ -91,6 +91,30 @@ pub fn back_line(d: f64) -> f64 {
     -pitch::HALF_LENGTH + depth
 }
 
+/// Where the back four and the wide midfielders offer themselves while our
+/// goalie restarts play from its area (after a catch, or a goal kick): the
+/// full backs wide by the touchline level with the edge of the area, the
+/// centre backs just beyond it (the goalie's pass must leave the area's
+/// surroundings), the wide midfielders dropping towards the goalie. In
+/// their usual shape for that ball the back four stand inside the area,
+/// where the goalie may not pass, and the midfield is marked, so the goalie
+/// found nobody and cleared into touch (5.4 clearances a match, 27 % of its
+/// restarts reaching a mate); real goalies' restarts all reach a mate, a
+/// median 19 m away, 25 m from their goal line (35 of 35 in the shared
+/// helios-base and Cyrus2D logs).
+pub fn build_up(unum: u8) -> Option<Vec2> {
+    let (x, y) = match unum {
+        2 => (-32.0, -27.0),
+        3 => (-33.0, -11.0),
+        4 => (-33.0, 11.0),
+        5 => (-32.0, 27.0),
+        6 => (-24.0, -14.0),
+        8 => (-24.0, 14.0),
+        _ => return None,
+    };
+    Some(Vec2::new(x, y))
+}
+
 /// Kick-off line-up in the own half; `kicker` the side that kicks off is ours.
 pub fn kick_off(unum: u8, ours: bool) -> Vec2 {
     match unum {

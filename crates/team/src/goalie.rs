@@ -396,7 +396,10 @@ impl Team {
         if age < 14 {
             return None;
         }
-        let rules = PassRules { margin: self.skill.pass_margin + 0.5, offside: true, min_x: -34.0, allow_two: true };
+        // The margin of every other set piece: the mates have come to the
+        // build-up spots and the opponents keep the free kick's distance, so
+        // a pass to a free mate is as safe as any restart's.
+        let rules = PassRules { margin: self.skill.pass_margin - 0.5, offside: true, min_x: -34.0, allow_two: true };
         let cmd = match self.best_pass(obs, k, rules) {
             Some(p) => {
                 self.stats.passes += 1;

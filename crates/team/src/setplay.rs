@@ -53,6 +53,13 @@ impl Team {
         if kicker == Some(k) {
             return self.take_set_piece(obs, k, kind);
         }
+        if kicker == Some(0) {
+            if let Some(spot) = formation::build_up(k as u8 + 1) {
+                let dist = self.sit.pl[k].pos.dist(spot);
+                let power = self.dash_power(obs, k, if dist > 6.0 { 80.0 } else { 40.0 }, false);
+                return self.go_to(obs, k, spot, power, 1.0).or_else(|| self.face(k, self.sit.ball, 30.0));
+            }
+        }
         self.reposition(obs, k, 0.0)
     }
 

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x1203_1a0a_5407_6293, 0xecd7_ede1_8114_7196, 0x3d4b_2b5f_3227_7c71);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x27df_9bfc_eac5_89c1, 0xa616_6827_5827_caae, 0x38d5_7929_9e09_d8d4);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {

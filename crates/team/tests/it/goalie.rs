@@ -127,3 +127,66 @@ fn goalie_catches_a_shot_on_its_line_beside_it() {
     assert_eq!(caught_at, Some(3), "modes {:?}, goals {:?}", tally.modes, tally.goals);
     assert_eq!(tally.goals, [0, 0]);
 }
+
+/// Full `mid` teams; our goalie catches a ball at the edge of its six-yard
+/// box with both teams in their shape for it: our back four in the area,
+/// our midfield 16 m out, their forwards 20-23 m from our goal and their
+/// midfield behind (the formation spots both teams hold for that ball).
+/// What first touches the ball after the goalie's restart: a mate (true),
+/// or an opponent or the play stopping (false).
+fn goalie_restart_reaches_a_mate(seed: u64) -> bool {
+    let profile = Profile::v19();
+    let mut w = goalmine_engine::World::new(profile, seed).unwrap();
+    w.connect_all();
+    let ours = [(-47.0, 0.0), (-40.0, -10.0), (-40.0, -3.5), (-40.0, 3.5), (-40.0, 10.0), (-15.8, -11.2), (-18.8, 0.0),
+        (-15.8, 11.2), (-1.7, -16.0), (1.4, 0.0), (-1.7, 16.0)];
+    let theirs = [(50.0, 0.0), (0.4, 16.0), (2.4, 5.6), (2.4, -5.6), (0.4, -16.0), (-16.8, 11.2), (-13.8, 0.0),
+        (-16.8, -11.2), (-29.7, 16.0), (-32.7, 0.0), (-29.7, -16.0)];
+    for (side, spots) in [(Side::Left, ours), (Side::Right, theirs)] {
+        for (u, (x, y)) in spots.into_iter().enumerate() {
+            let body = if side == Side::Left { 0.0 } else { 180.0 };
+            trainer::place_player(&mut w, pid(side, u as u8 + 1), Vec2::new(x, y), Vec2::ZERO, body);
+        }
+    }
+    trainer::place_ball(&mut w, Vec2::new(-46.4, 0.0), Vec2::ZERO);
+    trainer::change_mode(&mut w, PlayMode::PlayOn, &mut ());
+    let mut left = Team::new(Side::Left, &preset("mid").unwrap(), seed * 2 + 1);
+    let mut right = Team::new(Side::Right, &preset("mid").unwrap(), seed * 2 + 2);
+    let mut frame = Frame::empty();
+    let mut tally = Tally::default();
+    let keeper = pid(Side::Left, 1);
+    for _ in 0..5 {
+        cycle(&mut w, &mut frame, &mut [&mut left, &mut right], &mut tally);
+        if w.play_mode == PlayMode::FreeKickL {
+            break;
+        }
+    }
+    assert_eq!(w.play_mode, PlayMode::FreeKickL, "the goalie caught it: {:?}", tally.modes);
+    let goalie_kicks = w.player(keeper).counters.kick;
+    let mut kicked = false;
+    for _ in 0..200 {
+        let before: Vec<u32> = w.players.iter().map(|p| p.counters.kick + p.counters.tackle).collect();
+        cycle(&mut w, &mut frame, &mut [&mut left, &mut right], &mut tally);
+        kicked |= w.player(keeper).counters.kick > goalie_kicks;
+        if !kicked {
+            continue;
+        }
+        if w.play_mode != PlayMode::PlayOn {
+            return false;
+        }
+        if let Some(i) = (0..22).find(|&i| i != keeper.index() && w.players[i].counters.kick + w.players[i].counters.tackle > before[i]) {
+            return w.players[i].id.side == Side::Left;
+        }
+    }
+    false
+}
+
+#[test]
+fn after_a_catch_the_goalie_restarts_play_to_a_mate() {
+    // Real goalies' restarts after a catch all reach a mate (35 of 35 in the
+    // shared helios-base and Cyrus2D logs, a median 19 m to a midfielder
+    // 25 m from their goal line): the back four and wide midfielders offer
+    // themselves, and the goalie passes rather than hoofs it into touch.
+    let reached = (1..=12).filter(|&seed| goalie_restart_reaches_a_mate(seed)).count();
+    assert!(reached >= 10, "{reached} of 12 restarts reached a mate");
+}
