@@ -380,22 +380,32 @@ impl Team {
         (travel * (1.0 - sp.ball_decay) / (1.0 - sp.ball_decay.powi(n))).clamp(0.2, 1.4 + 0.1 * dashes as f64)
     }
 
-    /// A hard kick upfield, away from opponents.
+    /// A hard kick upfield, away from opponents. Under pressure in play it
+    /// may go into touch; a set piece's taker, whom nobody presses, keeps
+    /// it in play (`clear_direction`).
     pub(crate) fn clear(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         self.stats.clears += 1;
-        let target = self.sit.ball + Vec2::polar(30.0, self.clear_direction());
         let sp = &obs.profile.server;
+        let roll = if self.sit.mode == crate::situation::Mode::PlayOn { None } else { Some(sp.ball_speed_max / (1.0 - sp.ball_decay)) };
+        let target = self.sit.ball + Vec2::polar(30.0, self.clear_direction(roll));
         self.kick_cmd(obs, k, target, sp.ball_speed_max, false, true).map(|c| c.0)
     }
 
     /// The direction (rad, own coordinates) of a clearance from the ball:
-    /// upfield, where the opponents leave the widest gap.
-    pub(crate) fn clear_direction(&self) -> f64 {
+    /// upfield, where the opponents leave the widest gap. With `roll` (the
+    /// m the ball rolls if nobody stops it) it is kept in play where it can
+    /// be: a set piece cleared over the touchline is a throw given away, and
+    /// a kick-in cleared along the line went straight out again (a third of
+    /// the engine's kick-ins in the attacking third followed a kick-in; real
+    /// kick-ins follow tackles, 7.9 of 10.1 a match in the shared
+    /// helios-base and Cyrus2D logs).
+    pub(crate) fn clear_direction(&self, roll: Option<f64>) -> f64 {
         let s = &self.sit;
         let ball = s.ball;
         let mut best = (f64::MIN, 0.0);
-        for i in -6..=6 {
-            let dir = i as f64 * 0.2;
+        let mut best_in_play = (f64::MIN, None);
+        for i in -12..=12 {
+            let dir = i as f64 * 0.1;
             let e = Vec2::polar(1.0, dir);
             let end = ball + e * 28.0;
             if end.y.abs() > pitch::HALF_WIDTH + 4.0 {
@@ -414,8 +424,15 @@ impl Team {
             if score > best.0 {
                 best = (score, dir);
             }
+            let in_play = roll.is_some_and(|r| {
+                let stop = ball + e * r;
+                stop.y.abs() <= pitch::HALF_WIDTH - 1.5 && stop.x <= pitch::HALF_LENGTH - 1.0
+            });
+            if in_play && score > best_in_play.0 {
+                best_in_play = (score, Some(dir));
+            }
         }
-        best.1
+        best_in_play.1.unwrap_or(best.1)
     }
 
     /// The best dribble: a self-pass that the carrier reaches before every
@@ -703,5 +720,27 @@ mod tests {
         let mut far = wing_attack();
         far.seen_ball = Vec2::new(10.0, -22.0);
         assert!(box_runs(&far, Some(10)).iter().all(|r| r.is_none()));
+    }
+
+    #[test]
+    fn a_set_piece_cleared_from_the_touchline_stays_in_play() {
+        // A kick-in on a touchline 25 m from our goal line, nobody to
+        // pass to, their players inside the pitch: up the line is the widest
+        // gap, but a full-power ball along the line rolls out again (v19:
+        // 3.0 m a cycle, decay 0.94: 50 m). The set piece comes inside and
+        // stays in; a clearance in play under pressure may still go out.
+        let mut team = Team::new(goalmine_core::Side::Left, &crate::preset::preset("mid").unwrap(), 1);
+        let ball = Vec2::new(-27.5, pitch::HALF_WIDTH);
+        team.sit = scene(
+            &[(4, ball + Vec2::new(-0.5, 0.3))],
+            &[Vec2::new(50.0, 0.0), Vec2::new(-20.0, 22.0), Vec2::new(-15.0, 10.0), Vec2::new(-30.0, 12.0)],
+            ball,
+        );
+        let roll = 3.0 / (1.0 - 0.94);
+        let stop = |dir: f64| ball + Vec2::polar(roll, dir);
+        let kept = stop(team.clear_direction(Some(roll)));
+        assert!(kept.y.abs() <= pitch::HALF_WIDTH - 1.5 && kept.x < pitch::HALF_LENGTH, "the set piece stops at {kept:?}");
+        let free = stop(team.clear_direction(None));
+        assert!(free.y.abs() > pitch::HALF_WIDTH - 1.5, "in play the widest gap (up the line) wins: {free:?}");
     }
 }
