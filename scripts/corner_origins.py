@@ -113,12 +113,13 @@ def analyse(path: Path) -> list[dict]:
     touches = _touches(f)
     events = []
     for i in range(1, len(f)):
-        if mode[i] == mode[i - 1] or not (mode[i].startswith("corner_kick_") or mode[i].startswith("goal_kick_")):
+        if mode[i] == mode[i - 1] or not mode[i].startswith(("corner_kick_", "goal_kick_", "kick_in_")):
             continue
-        kind = "corner" if mode[i].startswith("corner") else "goal_kick"
+        kind = "corner" if mode[i].startswith("corner") else "goal_kick" if mode[i].startswith("goal_kick") else "kick_in"
         taker = mode[i][-1]
-        # The side defending the goal line the ball crossed.
-        defender = ("r" if taker == "l" else "l") if kind == "corner" else taker
+        # The side defending the goal line the ball crossed (for a kick-in: the
+        # side that put the ball into touch, named "def" below).
+        defender = taker if kind == "goal_kick" else ("r" if taker == "l" else "l")
         goal_x = -HALF_LENGTH if defender == "l" else HALF_LENGTH
         before = [t for t in touches if t["i"] <= i and t["i"] > i - 150]
         if not before:
@@ -179,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.json:
         for e in events:
             print(json.dumps(e))
-    for kind in ("corner", "goal_kick"):
+    for kind in ("corner", "goal_kick", "kick_in"):
         ev = [e for e in events if e["event"] == kind]
         print(f"{kind}s: {len(ev)} in {len(files)} matches ({len(ev) / max(len(files), 1):.2f} a match)")
         for key in ("last", "situation", "in_box"):

@@ -154,6 +154,27 @@ pub(crate) fn box_runs(s: &Situation, carrier: Option<usize>) -> [Option<Vec2>; 
     runs
 }
 
+/// The least roll (m) a set piece's clearance must have room for inside
+/// the lines, or it is not a clearance.
+const MIN_SET_CLEAR: f64 = 10.0;
+
+/// How far (m) a ball from `from` along unit `e` rolls before it comes
+/// within 1.5 m of a touchline or 1 m of a goal line.
+fn room_in_play(from: Vec2, e: Vec2) -> f64 {
+    let limit = |p: f64, d: f64, edge: f64| {
+        if d > 1e-9 {
+            (edge - p) / d
+        } else if d < -1e-9 {
+            (-edge - p) / d
+        } else if p.abs() <= edge {
+            f64::INFINITY
+        } else {
+            0.0
+        }
+    };
+    limit(from.x, e.x, pitch::HALF_LENGTH - 1.0).min(limit(from.y, e.y, pitch::HALF_WIDTH - 1.5)).max(0.0)
+}
+
 /// A runner more than 2 m from its spot sprints there; closer, it settles.
 fn me_far(me: Vec2, spot: Vec2) -> bool {
     me.dist(spot) > 2.0
@@ -382,28 +403,33 @@ impl Team {
 
     /// A hard kick upfield, away from opponents. Under pressure in play it
     /// may go into touch; a set piece's taker, whom nobody presses, keeps
-    /// it in play (`clear_direction`).
+    /// it in play, kicking softer where a full-power ball would roll out
+    /// (`clear_plan`).
     pub(crate) fn clear(&mut self, obs: &Observation<'_>, k: usize) -> Option<BodyCommand> {
         self.stats.clears += 1;
         let sp = &obs.profile.server;
-        let roll = if self.sit.mode == crate::situation::Mode::PlayOn { None } else { Some(sp.ball_speed_max / (1.0 - sp.ball_decay)) };
-        let target = self.sit.ball + Vec2::polar(30.0, self.clear_direction(roll));
-        self.kick_cmd(obs, k, target, sp.ball_speed_max, false, true).map(|c| c.0)
+        let full_roll = sp.ball_speed_max / (1.0 - sp.ball_decay);
+        let in_play = self.sit.mode != crate::situation::Mode::PlayOn;
+        let (dir, roll) = self.clear_plan(in_play.then_some(full_roll));
+        let speed = roll.map_or(sp.ball_speed_max, |r| (r * (1.0 - sp.ball_decay)).min(sp.ball_speed_max));
+        let target = self.sit.ball + Vec2::polar(30.0, dir);
+        self.kick_cmd(obs, k, target, speed, false, true).map(|c| c.0)
     }
 
     /// The direction (rad, own coordinates) of a clearance from the ball:
-    /// upfield, where the opponents leave the widest gap. With `roll` (the
-    /// m the ball rolls if nobody stops it) it is kept in play where it can
-    /// be: a set piece cleared over the touchline is a throw given away, and
-    /// a kick-in cleared along the line went straight out again (a third of
-    /// the engine's kick-ins in the attacking third followed a kick-in; real
+    /// upfield, where the opponents leave the widest gap. With `full_roll`
+    /// (the m a full-power ball rolls if nobody stops it) it is kept in
+    /// play where it can be, also the roll (m) to kick for: a set piece
+    /// cleared over a line is the ball given away, and a kick-in cleared
+    /// along the touchline went straight out again (a third of the
+    /// engine's kick-ins in the attacking third followed a kick-in; real
     /// kick-ins follow tackles, 7.9 of 10.1 a match in the shared
     /// helios-base and Cyrus2D logs).
-    pub(crate) fn clear_direction(&self, roll: Option<f64>) -> f64 {
+    pub(crate) fn clear_plan(&self, full_roll: Option<f64>) -> (f64, Option<f64>) {
         let s = &self.sit;
         let ball = s.ball;
         let mut best = (f64::MIN, 0.0);
-        let mut best_in_play = (f64::MIN, None);
+        let mut best_in_play: (f64, Option<(f64, f64)>) = (f64::MIN, None);
         for i in -12..=12 {
             let dir = i as f64 * 0.1;
             let e = Vec2::polar(1.0, dir);
@@ -424,15 +450,17 @@ impl Team {
             if score > best.0 {
                 best = (score, dir);
             }
-            let in_play = roll.is_some_and(|r| {
-                let stop = ball + e * r;
-                stop.y.abs() <= pitch::HALF_WIDTH - 1.5 && stop.x <= pitch::HALF_LENGTH - 1.0
-            });
-            if in_play && score > best_in_play.0 {
-                best_in_play = (score, Some(dir));
+            if let Some(full) = full_roll {
+                let room = room_in_play(ball, e);
+                if room >= MIN_SET_CLEAR && score > best_in_play.0 {
+                    best_in_play = (score, Some((dir, room.min(full))));
+                }
             }
         }
-        best_in_play.1.unwrap_or(best.1)
+        match best_in_play.1 {
+            Some((dir, roll)) => (dir, Some(roll)),
+            None => (best.1, None),
+        }
     }
 
     /// The best dribble: a self-pass that the carrier reaches before every
@@ -724,23 +752,40 @@ mod tests {
 
     #[test]
     fn a_set_piece_cleared_from_the_touchline_stays_in_play() {
-        // A kick-in on a touchline 25 m from our goal line, nobody to
-        // pass to, their players inside the pitch: up the line is the widest
-        // gap, but a full-power ball along the line rolls out again (v19:
-        // 3.0 m a cycle, decay 0.94: 50 m). The set piece comes inside and
-        // stays in; a clearance in play under pressure may still go out.
-        let mut team = Team::new(goalmine_core::Side::Left, &crate::preset::preset("mid").unwrap(), 1);
-        let ball = Vec2::new(-27.5, pitch::HALF_WIDTH);
-        team.sit = scene(
-            &[(4, ball + Vec2::new(-0.5, 0.3))],
-            &[Vec2::new(50.0, 0.0), Vec2::new(-20.0, 22.0), Vec2::new(-15.0, 10.0), Vec2::new(-30.0, 12.0)],
-            ball,
-        );
+        // A kick-in on a touchline with nobody to pass to, their players
+        // inside the pitch: up the line is the widest gap, but a ball along
+        // the line rolls out again. The set piece comes inside and stops
+        // inside the lines, short of the far byline in the attacking third
+        // too (a softer kick); a clearance in play under pressure may still
+        // go out.
         let roll = 3.0 / (1.0 - 0.94);
-        let stop = |dir: f64| ball + Vec2::polar(roll, dir);
-        let kept = stop(team.clear_direction(Some(roll)));
-        assert!(kept.y.abs() <= pitch::HALF_WIDTH - 1.5 && kept.x < pitch::HALF_LENGTH, "the set piece stops at {kept:?}");
-        let free = stop(team.clear_direction(None));
-        assert!(free.y.abs() > pitch::HALF_WIDTH - 1.5, "in play the widest gap (up the line) wins: {free:?}");
+        for ball_x in [-27.5, 35.0] {
+            let mut team = Team::new(goalmine_core::Side::Left, &crate::preset::preset("mid").unwrap(), 1);
+            let ball = Vec2::new(ball_x, pitch::HALF_WIDTH);
+            team.sit = scene(
+                &[(4, ball + Vec2::new(-0.5, -0.3))],
+                &[Vec2::new(50.0, 0.0), Vec2::new(ball_x + 7.0, 22.0), Vec2::new(ball_x + 12.0, 10.0), Vec2::new(ball_x - 3.0, 12.0)],
+                ball,
+            );
+            let (dir, kept) = team.clear_plan(Some(roll));
+            let kept = kept.expect("a set piece keeps the ball in play");
+            let stop = ball + Vec2::polar(kept, dir);
+            assert!(stop.y.abs() <= pitch::HALF_WIDTH - 1.5 + 1e-9 && stop.x <= pitch::HALF_LENGTH - 1.0 + 1e-9, "from x {ball_x} it stops at {stop:?}");
+            assert!(kept >= MIN_SET_CLEAR && kept <= roll, "{kept}");
+            let (free, none) = team.clear_plan(None);
+            assert!(none.is_none());
+            let out = ball + Vec2::polar(roll, free);
+            assert!(out.y.abs() > pitch::HALF_WIDTH - 1.5 || out.x > pitch::HALF_LENGTH, "in play the widest gap wins: {out:?}");
+        }
+    }
+
+    #[test]
+    fn room_in_play_is_the_distance_to_the_nearer_line() {
+        let r = room_in_play(Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0));
+        assert!((r - (pitch::HALF_LENGTH - 1.0)).abs() < 1e-9);
+        let d = Vec2::polar(1.0, std::f64::consts::FRAC_PI_4);
+        let r = room_in_play(Vec2::new(0.0, 20.0), d);
+        assert!((r - (pitch::HALF_WIDTH - 1.5 - 20.0) * std::f64::consts::SQRT_2).abs() < 1e-9);
+        assert_eq!(room_in_play(Vec2::new(0.0, pitch::HALF_WIDTH), Vec2::new(0.0, 1.0)), 0.0);
     }
 }
