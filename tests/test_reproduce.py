@@ -220,8 +220,11 @@ def test_reproduce_experiments_go_through_the_runner_api(tmp_path: Path, monkeyp
         return pd.DataFrame(rows)
 
     monkeypatch.setattr(runner, "run_experiment", run_experiment)
-    # A novice side in the tiny tournament: its goalie concedes enough goals for every model to train.
-    config = reproduce.tiny_config(teams=("novice", "strong"), run_experiments=True, experiment_matches=4, seed=3)
+    # A novice side in the tiny tournament: its goalie concedes enough goals for every model to train,
+    # and six rounds give the analysis its 30 shots of each class (four gave 24 misses once the
+    # goalie's restarts stopped going into touch).
+    config = reproduce.tiny_config(teams=("novice", "strong"), rounds=6, run_experiments=True, experiment_matches=4,
+                                   seed=3)
     res = reproduce.run(config, tmp_path / "r")
     # experiment 1, experiment 2, then experiment 1 with Kok's four other thresholds
     assert [c["matches"] for c in calls] == [4] * 6 and all(c["seed"] == 3 and c["team"] == "mid" for c in calls)
