@@ -52,7 +52,8 @@ fn main() {
             // known in advance: no goalie can do better than this oracle).
             let real: Vec<Vec2> = trace.iter().map(|s| s.ball).collect();
             let oracle = model.first_catch_cycle(&mover, &real, -pitch::HALF_LENGTH, |b| pitch::in_penalty_area(b, -1.0, 0.0));
-            println!("{i} depth {lo:.3} oracle {oracle:?} outcome {} catch_cmds {catches} first {first} cycle {:?} ball_cycles {:?}", shot.outcome.name(), shot.catch_cycle, shot.ball_cycles);
+            let stance = goalmine_core::normalize_angle(body - (t0.ball - t0.goalie).angle()).to_degrees();
+            println!("{i} depth {lo:.3} oracle {oracle:?} outcome {} catch_cmds {catches} first {first} cycle {:?} ball_cycles {:?} stance {stance:.0} goalie_depth {:.2}", shot.outcome.name(), shot.catch_cycle, shot.ball_cycles, t0.goalie.x + pitch::HALF_LENGTH);
             continue;
         }
         let c = shot.catch_cycle.unwrap_or(0) as usize;

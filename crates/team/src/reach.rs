@@ -439,6 +439,16 @@ impl ReachModel {
             for (c, s) in RIM_OFFSETS {
                 try_rim(Vec2::new(u.x * c - u.y * s, u.x * s + u.y * c) * radius);
             }
+            if w.y.abs() < radius {
+                // Where a dash along the body enters the region, and a dash
+                // straight back: the full forward rate (or the back rate) with
+                // no angle lost, which the points around the target's
+                // direction only approach (a goalie a few degrees off the
+                // ball loses a few per cent of every dash aiming at it).
+                let half = (radius * radius - w.y * w.y).sqrt();
+                try_rim(Vec2::new(half, w.y));
+                try_rim(Vec2::new(-half, w.y));
+            }
             if back < radius {
                 try_rim(Vec2::new(-back, rim_y));
                 try_rim(Vec2::new(-back, -rim_y));
@@ -730,6 +740,29 @@ mod tests {
         let run = model.plan_run(&me, me.pos, Vec2::new(0.0, -3.0), t.catch_reach).expect("a run");
         assert_eq!((run.turns, plan.turns), (0, 1), "{run:?} {plan:?}");
         assert!(plan.cycles >= run.cycles, "{run:?} {plan:?}");
+    }
+
+    #[test]
+    fn a_ball_just_off_the_body_axis_is_met_by_dashing_along_the_body() {
+        // The default type at rest facing +x, the ball at (2.7, 0.2), the
+        // catch reach sqrt(1.2^2 + 0.5^2) = 1.3 m. Dashes from rest cover
+        // 0.6 and 0.6 + 0.84 = 1.44 m. Along the body the region holds the
+        // ball from 2.7 - sqrt(1.3^2 - 0.2^2) = 1.4155 m on: two dashes. Aimed
+        // at the ball (4.24 deg off the body, 0.4 + 0.6 * (1 - 4.24 / 90) =
+        // 0.9717 of the rate) the run must cover |(2.7, 0.2)| - 1.3 = 1.407 m
+        // and two dashes give 1.44 * 0.9717 = 1.399 m: three.
+        let (_, model) = model();
+        let t = model.motion(0);
+        assert!((t.catch_reach - 1.3).abs() < 1e-9, "{}", t.catch_reach);
+        let me = standing(Vec2::ZERO, 0.0);
+        let ball = Vec2::new(2.7, 0.2);
+        let plan = model.plan_catch(&me, me.pos, ball, t.catch_reach).expect("a plan");
+        assert_eq!((plan.turns, plan.cycles), (0, 2), "{plan:?}");
+        let s = 2.7 - (1.69_f64 - 0.04).sqrt();
+        assert!(plan.end.dist(Vec2::new(s, 0.0)) < 1e-9, "{plan:?}");
+        // The bound counts it too: the ball on that point two cycles on.
+        assert!(model.catch_plan_at(&me, ball, 2, t.catch_reach, 0.0).is_some());
+        assert!(model.catch_plan_at(&me, ball, 1, t.catch_reach, 0.0).is_none());
     }
 
     #[test]
