@@ -464,13 +464,14 @@ fn noise_inset(sp: &ServerParams) -> f64 {
 /// (`path[t]` after `t` steps from the kick): the most cycles it has to
 /// spare at any point of the path in front of the line, less the cycle
 /// the kick itself takes to be seen. Negative: it is late by that much.
-fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64, inset: f64) -> i32 {
+/// A run with a turn counts the turn's noise (`turn_noise`).
+fn cover_slack(model: &ReachModel, m: &Mover, path: &[Vec2], reach: f64, inset: f64, turn_noise: f64) -> i32 {
     let mut best = -(MAX_CYCLES as i32);
     for (t, &b) in path.iter().enumerate().skip(1) {
         if b.x <= -pitch::HALF_LENGTH {
             break;
         }
-        let c = model.cycles_to_catch(m, b, reach, inset) as i32;
+        let c = model.cycles_to_catch(m, b, reach, inset, turn_noise) as i32;
         best = best.max(t as i32 - 1 - c);
         if best >= GUARD_SLACK_CAP {
             break;
@@ -513,9 +514,17 @@ fn guard_point(model: &ReachModel, sp: &ServerParams, me: &Mover, ball: Vec2, sk
         let v = to / to.norm().max(1e-9) * speed;
         lens[i] = model.ball_path(ball, v, bounds, &mut paths[i]);
     }
-    // Covered means with the ball a step's noise inside the catch region.
+    // Covered means with the ball a step's noise inside the catch region,
+    // and with a turn (a side-on goalie to its back post, one facing the
+    // ball to either) as far off as the server's noise may leave it: up to
+    // `player_rand` of the moment, 18 deg of a half turn, which costs every
+    // dash after it 12 % of its push (a run that needs no turn does not
+    // pay it). Counted at its worst, as the ball's step: the goalie's trace
+    // showed the runs after a turn losing 2-3 times as many saveable 15 m
+    // shots as those without, at the same planned depth.
     let inset = noise_inset(sp);
-    let slacks = |m: &Mover| -> [i32; 5] { std::array::from_fn(|i| cover_slack(model, m, &paths[i][..lens[i]], reach, inset)) };
+    let turn_noise = sp.player_rand;
+    let slacks = |m: &Mover| -> [i32; 5] { std::array::from_fn(|i| cover_slack(model, m, &paths[i][..lens[i]], reach, inset, turn_noise)) };
     let mover = |p: Vec2, body: f64| Mover { pos: p, vel: Vec2::ZERO, body, player_type: me.player_type, effort: me.effort };
     // The worst target first, then the average, each capped: a covered
     // target earns nothing more.

@@ -376,12 +376,14 @@ impl ReachModel {
     /// `MAX_CYCLES`.
     pub fn plan_catch(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<CatchPlan> {
         let back = self.motion(m.player_type).catch_back.min(radius);
-        self.plan_catch_cut(m, from, target, radius, back)
+        self.plan_catch_cut(m, from, target, radius, back, 0.0)
     }
 
     /// [`Self::plan_catch`] into the region of radius `radius` cut `back` m
-    /// behind the body's centre (negative: in front of it).
-    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64) -> Option<CatchPlan> {
+    /// behind the body's centre (negative: in front of it). `turn_noise`:
+    /// the dashes after a turn counted that share of the turn off their
+    /// angle (0: the noise-free plan).
+    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64, turn_noise: f64) -> Option<CatchPlan> {
         let t = self.motion(m.player_type);
         let to = target - from;
         let dist = to.norm();
@@ -407,7 +409,9 @@ impl ReachModel {
                 }
                 turned += caps[turns - 1];
             }
-            let body = normalize_angle(m.body + diff.signum() * turned.min(diff.abs()));
+            let turn = turned.min(diff.abs());
+            let body = normalize_angle(m.body + diff.signum() * turn);
+            let slip = turn_noise * turn;
             let w = to.rotate(-body);
             if in_catch_region(w, radius, back) {
                 let cycles = if turns == 0 && !in_catch_region((target - m.pos).rotate(-m.body), radius, back) { 1 } else { turns as u32 };
@@ -428,7 +432,7 @@ impl ReachModel {
                 }
                 let e = w - c;
                 let need = e.norm();
-                let rate = t.dash_rate(e.angle());
+                let rate = t.dash_rate((e.angle().abs() + slip).min(PI));
                 let top = found.map_or(limit, |(n, _)| n - 1);
                 if top == 0 || t.dash_distance(top, rate, scale) < need {
                     return;
@@ -463,10 +467,14 @@ impl ReachModel {
 
     /// Cycles to have `target` inside the catch region of radius `radius` ([`Self::plan_catch`], capped at `MAX_CYCLES`).
     /// `inset`: the ball at least that far inside the region (as [`Self::catch_plan_at`] counts it).
-    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64) -> u32 {
+    /// `turn_noise`: a turn may leave the body off by up to that share of
+    /// the turn (rcss-physics 5.3: the server's `player_rand`), and the
+    /// dashes after it count as run that far off their angle (0: the
+    /// noise-free plan the save bound counts).
+    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64, turn_noise: f64) -> u32 {
         let from = self.inertia_point(m);
         let back = self.motion(m.player_type).catch_back.min(radius) - inset;
-        self.plan_catch_cut(m, from, target, radius - inset, back).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+        self.plan_catch_cut(m, from, target, radius - inset, back, turn_noise).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
     }
 
     /// Cycles to have `target` within `radius` with turns and angled dashes
@@ -527,7 +535,7 @@ impl ReachModel {
         if from.dist_sq(target) > bound * bound {
             return None;
         }
-        self.plan_catch_cut(m, from, target, r, back).filter(|p| p.cycles as usize <= cycles)
+        self.plan_catch_cut(m, from, target, r, back, 0.0).filter(|p| p.cycles as usize <= cycles)
     }
 
     /// How deep (m) inside the catch region of radius `radius` the player can
@@ -763,6 +771,26 @@ mod tests {
         // The bound counts it too: the ball on that point two cycles on.
         assert!(model.catch_plan_at(&me, ball, 2, t.catch_reach, 0.0).is_some());
         assert!(model.catch_plan_at(&me, ball, 1, t.catch_reach, 0.0).is_none());
+    }
+
+    #[test]
+    fn a_turn_counted_with_its_noise_costs_the_dashes_after_it() {
+        // At rest side-on (facing +y), a ball 3.5 m behind: one turn of 180
+        // deg, then straight at it, 3.5 - 1.3 = 2.2 m of dashes; three cover
+        // 0.6 + 0.84 + 0.936 = 2.376 m: 4 cycles. With the turn up to 10 %
+        // off (18 deg), the dashes run at 0.4 + 0.6 * (1 - 18 / 90) = 0.88:
+        // three cover 2.091 m, short; a back dash without a turn leaves the
+        // ball behind the shoulders until it is 0.5 m behind the body's
+        // centre, 3.0 m at 0.7: five dashes (4.34 * 0.7 = 3.04 m). 5 cycles.
+        let (_, model) = model();
+        let me = standing(Vec2::ZERO, 90.0);
+        let ball = Vec2::new(0.0, -3.5);
+        let reach = model.motion(0).catch_reach;
+        assert_eq!(model.cycles_to_catch(&me, ball, reach, 0.0, 0.0), 4);
+        assert_eq!(model.cycles_to_catch(&me, ball, reach, 0.0, 0.1), 5);
+        // Without a turn the noise costs nothing: a ball 3.5 m ahead.
+        let ahead = Vec2::new(0.0, 3.5);
+        assert_eq!(model.cycles_to_catch(&me, ahead, reach, 0.0, 0.1), model.cycles_to_catch(&me, ahead, reach, 0.0, 0.0));
     }
 
     #[test]
