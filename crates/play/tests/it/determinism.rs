@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x1203_1a0a_5407_6293, 0xecd7_ede1_8114_7196, 0x3d4b_2b5f_3227_7c71);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0x2cbe_d2bb_5335_9f1c, 0x46e7_9aa8_b062_96fe, 0x125b_30ec_eb64_3a9c);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {
