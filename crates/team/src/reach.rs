@@ -376,12 +376,14 @@ impl ReachModel {
     /// `MAX_CYCLES`.
     pub fn plan_catch(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64) -> Option<CatchPlan> {
         let back = self.motion(m.player_type).catch_back.min(radius);
-        self.plan_catch_cut(m, from, target, radius, back)
+        self.plan_catch_cut(m, from, target, radius, back, 0.0)
     }
 
     /// [`Self::plan_catch`] into the region of radius `radius` cut `back` m
-    /// behind the body's centre (negative: in front of it).
-    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64) -> Option<CatchPlan> {
+    /// behind the body's centre (negative: in front of it). `turn_noise`:
+    /// the dashes after a turn counted that share of the turn off their
+    /// angle (0: the noise-free plan).
+    fn plan_catch_cut(&self, m: &Mover, from: Vec2, target: Vec2, radius: f64, back: f64, turn_noise: f64) -> Option<CatchPlan> {
         let t = self.motion(m.player_type);
         let to = target - from;
         let dist = to.norm();
@@ -407,7 +409,9 @@ impl ReachModel {
                 }
                 turned += caps[turns - 1];
             }
-            let body = normalize_angle(m.body + diff.signum() * turned.min(diff.abs()));
+            let turn = turned.min(diff.abs());
+            let body = normalize_angle(m.body + diff.signum() * turn);
+            let slip = turn_noise * turn;
             let w = to.rotate(-body);
             if in_catch_region(w, radius, back) {
                 let cycles = if turns == 0 && !in_catch_region((target - m.pos).rotate(-m.body), radius, back) { 1 } else { turns as u32 };
@@ -428,7 +432,7 @@ impl ReachModel {
                 }
                 let e = w - c;
                 let need = e.norm();
-                let rate = t.dash_rate(e.angle());
+                let rate = t.dash_rate((e.angle().abs() + slip).min(PI));
                 let top = found.map_or(limit, |(n, _)| n - 1);
                 if top == 0 || t.dash_distance(top, rate, scale) < need {
                     return;
@@ -438,6 +442,16 @@ impl ReachModel {
             };
             for (c, s) in RIM_OFFSETS {
                 try_rim(Vec2::new(u.x * c - u.y * s, u.x * s + u.y * c) * radius);
+            }
+            if w.y.abs() < radius {
+                // Where a dash along the body enters the region, and a dash
+                // straight back: the full forward rate (or the back rate) with
+                // no angle lost, which the points around the target's
+                // direction only approach (a goalie a few degrees off the
+                // ball loses a few per cent of every dash aiming at it).
+                let half = (radius * radius - w.y * w.y).sqrt();
+                try_rim(Vec2::new(half, w.y));
+                try_rim(Vec2::new(-half, w.y));
             }
             if back < radius {
                 try_rim(Vec2::new(-back, rim_y));
@@ -453,10 +467,14 @@ impl ReachModel {
 
     /// Cycles to have `target` inside the catch region of radius `radius` ([`Self::plan_catch`], capped at `MAX_CYCLES`).
     /// `inset`: the ball at least that far inside the region (as [`Self::catch_plan_at`] counts it).
-    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64) -> u32 {
+    /// `turn_noise`: a turn may leave the body off by up to that share of
+    /// the turn (rcss-physics 5.3: the server's `player_rand`), and the
+    /// dashes after it count as run that far off their angle (0: the
+    /// noise-free plan the save bound counts).
+    pub fn cycles_to_catch(&self, m: &Mover, target: Vec2, radius: f64, inset: f64, turn_noise: f64) -> u32 {
         let from = self.inertia_point(m);
         let back = self.motion(m.player_type).catch_back.min(radius) - inset;
-        self.plan_catch_cut(m, from, target, radius - inset, back).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
+        self.plan_catch_cut(m, from, target, radius - inset, back, turn_noise).map_or(MAX_CYCLES as u32, |p| p.cycles.min(MAX_CYCLES as u32))
     }
 
     /// Cycles to have `target` within `radius` with turns and angled dashes
@@ -517,7 +535,7 @@ impl ReachModel {
         if from.dist_sq(target) > bound * bound {
             return None;
         }
-        self.plan_catch_cut(m, from, target, r, back).filter(|p| p.cycles as usize <= cycles)
+        self.plan_catch_cut(m, from, target, r, back, 0.0).filter(|p| p.cycles as usize <= cycles)
     }
 
     /// How deep (m) inside the catch region of radius `radius` the player can
@@ -730,6 +748,49 @@ mod tests {
         let run = model.plan_run(&me, me.pos, Vec2::new(0.0, -3.0), t.catch_reach).expect("a run");
         assert_eq!((run.turns, plan.turns), (0, 1), "{run:?} {plan:?}");
         assert!(plan.cycles >= run.cycles, "{run:?} {plan:?}");
+    }
+
+    #[test]
+    fn a_ball_just_off_the_body_axis_is_met_by_dashing_along_the_body() {
+        // The default type at rest facing +x, the ball at (2.7, 0.2), the
+        // catch reach sqrt(1.2^2 + 0.5^2) = 1.3 m. Dashes from rest cover
+        // 0.6 and 0.6 + 0.84 = 1.44 m. Along the body the region holds the
+        // ball from 2.7 - sqrt(1.3^2 - 0.2^2) = 1.4155 m on: two dashes. Aimed
+        // at the ball (4.24 deg off the body, 0.4 + 0.6 * (1 - 4.24 / 90) =
+        // 0.9717 of the rate) the run must cover |(2.7, 0.2)| - 1.3 = 1.407 m
+        // and two dashes give 1.44 * 0.9717 = 1.399 m: three.
+        let (_, model) = model();
+        let t = model.motion(0);
+        assert!((t.catch_reach - 1.3).abs() < 1e-9, "{}", t.catch_reach);
+        let me = standing(Vec2::ZERO, 0.0);
+        let ball = Vec2::new(2.7, 0.2);
+        let plan = model.plan_catch(&me, me.pos, ball, t.catch_reach).expect("a plan");
+        assert_eq!((plan.turns, plan.cycles), (0, 2), "{plan:?}");
+        let s = 2.7 - (1.69_f64 - 0.04).sqrt();
+        assert!(plan.end.dist(Vec2::new(s, 0.0)) < 1e-9, "{plan:?}");
+        // The bound counts it too: the ball on that point two cycles on.
+        assert!(model.catch_plan_at(&me, ball, 2, t.catch_reach, 0.0).is_some());
+        assert!(model.catch_plan_at(&me, ball, 1, t.catch_reach, 0.0).is_none());
+    }
+
+    #[test]
+    fn a_turn_counted_with_its_noise_costs_the_dashes_after_it() {
+        // At rest side-on (facing +y), a ball 3.5 m behind: one turn of 180
+        // deg, then straight at it, 3.5 - 1.3 = 2.2 m of dashes; three cover
+        // 0.6 + 0.84 + 0.936 = 2.376 m: 4 cycles. With the turn up to 10 %
+        // off (18 deg), the dashes run at 0.4 + 0.6 * (1 - 18 / 90) = 0.88:
+        // three cover 2.091 m, short; a back dash without a turn leaves the
+        // ball behind the shoulders until it is 0.5 m behind the body's
+        // centre, 3.0 m at 0.7: five dashes (4.34 * 0.7 = 3.04 m). 5 cycles.
+        let (_, model) = model();
+        let me = standing(Vec2::ZERO, 90.0);
+        let ball = Vec2::new(0.0, -3.5);
+        let reach = model.motion(0).catch_reach;
+        assert_eq!(model.cycles_to_catch(&me, ball, reach, 0.0, 0.0), 4);
+        assert_eq!(model.cycles_to_catch(&me, ball, reach, 0.0, 0.1), 5);
+        // Without a turn the noise costs nothing: a ball 3.5 m ahead.
+        let ahead = Vec2::new(0.0, 3.5);
+        assert_eq!(model.cycles_to_catch(&me, ahead, reach, 0.0, 0.1), model.cycles_to_catch(&me, ahead, reach, 0.0, 0.0));
     }
 
     #[test]
