@@ -409,8 +409,8 @@ impl Team {
         self.stats.clears += 1;
         let sp = &obs.profile.server;
         let full_roll = sp.ball_speed_max / (1.0 - sp.ball_decay);
-        let in_play = self.sit.mode != crate::situation::Mode::PlayOn;
-        let (dir, roll) = self.clear_plan(in_play.then_some(full_roll));
+        let set_piece = self.sit.mode != crate::situation::Mode::PlayOn;
+        let (dir, roll) = self.clear_plan(set_piece.then_some(full_roll));
         let speed = roll.map_or(sp.ball_speed_max, |r| (r * (1.0 - sp.ball_decay)).min(sp.ball_speed_max));
         let target = self.sit.ball + Vec2::polar(30.0, dir);
         self.kick_cmd(obs, k, target, speed, false, true).map(|c| c.0)
