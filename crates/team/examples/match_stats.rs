@@ -347,7 +347,7 @@ fn main() {
         .collect();
     println!("median ball |y| (m) in play_on, ball 10-15/15-20/20-25/25-30/30-40 m from a goal: {}", medians.join(" / "));
     let share = |c: u64| 100.0 * c as f64 / play_on.max(1) as f64;
-    println!("ball by the byline beside the goal {:.2} % of play_on cycles, on a wing (|y| > 22) {:.2} % (real 7.5 / 13.7)", share(byline), share(wing));
+    println!("ball by the byline beside the goal {:.2} % of play_on cycles, on a wing (|y| > 22) {:.2} % (real 7.8 / 53.4, scripts/byline_shots.py)", share(byline), share(wing));
     println!("left wins {} draws {} right wins {}", wins[0], wins[1], wins[2]);
     let modes: Vec<String> = total.modes.iter().map(|(k, v)| format!("{k} {:.1}", *v as f64 / nf)).collect();
     println!("per match: {}", modes.join(", "));
