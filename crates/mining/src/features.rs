@@ -14,7 +14,7 @@
 //! Every variable is in this one file (about 500 lines) so that the table and
 //! the functions it names are read together; the tests are in `features/tests.rs`.
 
-use crate::context::{normal_cdf, ShotContext};
+use crate::context::{normal_cdf, ShotContext, SigmaModel};
 use crate::scene::Scene;
 use goalmine_core::{math, normalize_deg, Vec2};
 
@@ -481,12 +481,23 @@ fn p_inside_posts(s: &Scene) -> f64 {
     if !s.has_target() {
         return f64::NAN;
     }
-    let Some(sigma) = s.sigma.sigma(s.ball.dist(s.target())) else { return f64::NAN };
-    let (a, b) = s.posts();
+    p_between_posts(s.ball, s.dir, s.target(), s.posts(), &s.sigma)
+}
+
+/// Kok et al.'s chance that a kick from `ball` along the unit direction
+/// `dir`, aimed at `target` on the goal line, passes between the `posts`:
+/// the ball's lateral deviation from its straight path is Gaussian with the
+/// spread `sigma` gives at the distance to the target. NaN past the
+/// distance where the spread diverges. Any frame works: only offsets from
+/// the path enter. The shot variable `p_inside_posts` and the reach shoot
+/// policy's choice of target both call this one function.
+pub fn p_between_posts(ball: Vec2, dir: Vec2, target: Vec2, posts: (Vec2, Vec2), sigma: &SigmaModel) -> f64 {
+    let Some(sigma) = sigma.sigma(ball.dist(target)) else { return f64::NAN };
+    let (a, b) = posts;
     // Signed offsets of the posts from the ball's straight path, measured
     // perpendicular to it, as Kok et al. measure the deviation.
-    let oa = s.dir.cross(a - s.ball);
-    let ob = s.dir.cross(b - s.ball);
+    let oa = dir.cross(a - ball);
+    let ob = dir.cross(b - ball);
     let (lo, hi) = if oa < ob { (oa, ob) } else { (ob, oa) };
     if sigma <= 0.0 {
         return if lo < 0.0 && 0.0 < hi { 1.0 } else { 0.0 };

@@ -327,7 +327,7 @@ impl Team {
         let press = self.sit.nearest_opp_dist(self.sit.pl[k].pos);
         if let Some(plan) = self.policy.decide(obs, obs.me) {
             let target = self.sit.own(plan.target);
-            if let Some((cmd, act)) = self.kick_cmd(obs, k, target, plan.speed, press > 3.0, true) {
+            if let Some((cmd, act)) = self.kick_cmd(obs, k, target, plan.speed, press > kick::TWO_KICK_SHOT_ROOM, true) {
                 if act.final_kick {
                     self.stats.shots += 1;
                     self.intents.push(ShotIntent {

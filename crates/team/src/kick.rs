@@ -59,6 +59,13 @@ fn best_speed_along(w: Vec2, e: Vec2, a: f64) -> Option<f64> {
     (disc >= 0.0).then(|| ew + disc.sqrt()).filter(|s| *s > 0.0)
 }
 
+/// Least distance (m) from the shooter to the nearest opponent at which a
+/// shot may take two kicks (one to place the ball, one to strike it): a
+/// nearer opponent could tackle the ball in between, so the shooter strikes
+/// with the best single kick. The team's shot and the reach policy's plan
+/// both read it, so that the policy weighs the kick the shooter will take.
+pub const TWO_KICK_SHOT_ROOM: f64 = 3.0;
+
 /// The fastest one-kick speed towards `dir` (rad) from the current state.
 pub fn max_speed_toward(sp: &ServerParams, pt: &PlayerType, s: &KickState, dir: f64) -> f64 {
     let a = max_accel(sp, pt, s.me_pos, s.me_body, s.ball_pos);

@@ -275,3 +275,24 @@ mod symmetry {
         }
     }
 }
+
+#[test]
+fn a_kick_at_a_post_stays_in_half_the_time_and_the_frame_does_not_matter() {
+    // Aimed at the left post from 20 m straight out (x = 32.5): the post is
+    // on the path and the other one 14.02 m to its side, so
+    // P = Phi(14.02 / sigma(20)) - Phi(0) = 0.5 - Phi(-14.02 / sigma(20)).
+    let ball = Vec2::new(32.5, -7.01);
+    let target = Vec2::new(52.5, -7.01);
+    let posts = (Vec2::new(52.5, -7.01), Vec2::new(52.5, 7.01));
+    let dir = Vec2::new(1.0, 0.0);
+    let sigma = -1.88 * (1.0 - 20.0 / 45.0f64).ln();
+    let want = 0.5 - normal_cdf(-14.02 / sigma);
+    let got = p_between_posts(ball, dir, target, posts, &SigmaModel::KOK);
+    assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    // The same kick mirrored to the left goal (the frame of a right-side shooter).
+    let m = |v: Vec2| Vec2::new(-v.x, -v.y);
+    let mirrored = p_between_posts(m(ball), m(dir), m(target), (m(posts.0), m(posts.1)), &SigmaModel::KOK);
+    assert!((mirrored - got).abs() < 1e-12);
+    // Past the distance where Kok's spread diverges: no probability.
+    assert!(p_between_posts(Vec2::new(0.0, 0.0), dir, Vec2::new(52.5, 0.0), posts, &SigmaModel::KOK).is_nan());
+}

@@ -67,6 +67,19 @@ fn reach_takes_an_open_shot_away_from_the_goalie() {
 }
 
 #[test]
+fn reach_aims_where_the_kick_noise_keeps_the_ball_in() {
+    // From 25 m the kick noise spreads the ball by about 1.5 m (Kok's law),
+    // so a target at the post inset (6.0 m) goes wide about a quarter of
+    // the time. The goalie stands beside its goal and reaches no target on
+    // this side in time: the shot goes where it stays in, well inside the
+    // post, not to the point farthest from the goalie (the old tie-break
+    // took y = 6.01).
+    let plan = reach_decision(Vec2::new(51.5, -9.0), &[], Vec2::new(27.5, 0.0)).expect("an open target");
+    assert!(plan.target.y > 1.0, "aims away from the goalie: {plan:?}");
+    assert!(plan.target.y < 5.0, "aims well inside the post: {plan:?}");
+}
+
+#[test]
 fn reach_refuses_a_shot_the_goalie_reaches() {
     // A goalie 3.5 m in front of the ball covers the whole mouth (the ball
     // is within its catch reach after two cycles whatever the target).
