@@ -1,13 +1,14 @@
 //! One shoot decision on one core: the paper's policy (15 target points, the
-//! 36 shot variables per kick, the fixture paper MLP) and Kok's (the same
-//! scan, the fixture LDA), on a scene with a goalie and four defenders.
+//! 36 shot variables per kick, the fixture paper MLP), Kok's (the same
+//! scan, the fixture LDA) and the HELIOS-style reach policy (`elite`'s 15
+//! targets, every one weighed), on a scene with a goalie and four defenders.
 //! Goal: <= 20 us per paper decision.
 //! `cargo bench -p goalmine-team --bench shoot_decision`
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use goalmine_core::{PlayMode, PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{trainer, Observation, World};
-use goalmine_team::{KokOptions, KokPolicy, PaperOptions, PaperPolicy, ShootPolicy};
+use goalmine_team::{KokOptions, KokPolicy, PaperOptions, PaperPolicy, ReachPolicy, ShootPolicy};
 use std::path::PathBuf;
 
 fn fixture(name: &str) -> PathBuf {
@@ -49,10 +50,14 @@ fn bench(c: &mut Criterion) {
     let scored = paper.evaluate(&obs, shooter).iter().filter(|t| t.2.is_finite()).count();
     assert!(scored >= 11, "most targets pass p >= 0.7 here: {scored}");
     let mut kok = KokPolicy::from_file(&fixture("lda.model.json"), KokOptions::default()).expect("fixture lda");
+    // Safety -100: every target and speed is weighed and one is chosen.
+    let mut reach = ReachPolicy::new(15, 25.0, -100.0);
+    assert!(reach.decide(&obs, shooter).is_some(), "the reach policy shoots from 20 m");
     let mut g = c.benchmark_group("shoot_decision");
     g.bench_function("paper_mlp_15_points_all_scored", |b| b.iter(|| black_box(worst.decide(black_box(&obs), shooter))));
     g.bench_function("paper_mlp_15_points", |b| b.iter(|| black_box(paper.decide(black_box(&obs), shooter))));
     g.bench_function("kok_lda_15_points", |b| b.iter(|| black_box(kok.decide(black_box(&obs), shooter))));
+    g.bench_function("reach_15_targets", |b| b.iter(|| black_box(reach.decide(black_box(&obs), shooter))));
     g.finish();
 }
 
