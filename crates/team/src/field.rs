@@ -429,7 +429,8 @@ impl Team {
         let s = &self.sit;
         let ball = s.ball;
         let mut best = (f64::MIN, 0.0);
-        let mut best_in_play: (f64, Option<(f64, f64)>) = (f64::MIN, None);
+        // The best direction that keeps a set piece in play: (score, dir, roll).
+        let mut best_in_play: Option<(f64, f64, f64)> = None;
         for i in -12..=12 {
             let dir = i as f64 * 0.1;
             let e = Vec2::polar(1.0, dir);
@@ -452,15 +453,12 @@ impl Team {
             }
             if let Some(full) = full_roll {
                 let room = room_in_play(ball, e);
-                if room >= MIN_SET_CLEAR && score > best_in_play.0 {
-                    best_in_play = (score, Some((dir, room.min(full))));
+                if room >= MIN_SET_CLEAR && best_in_play.is_none_or(|b| score > b.0) {
+                    best_in_play = Some((score, dir, room.min(full)));
                 }
             }
         }
-        match best_in_play.1 {
-            Some((dir, roll)) => (dir, Some(roll)),
-            None => (best.1, None),
-        }
+        best_in_play.map_or((best.1, None), |(_, dir, roll)| (dir, Some(roll)))
     }
 
     /// The best dribble: a self-pass that the carrier reaches before every
