@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
-from goalmine import compare, data, logs
+from goalmine import _core, compare, data, logs
 from goalmine.cli import app
 
 REAL = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real-logs"
@@ -99,6 +99,37 @@ def test_real_helios_goalie_stands_near_its_line_and_post() -> None:
     assert near["depth"].between(1.0, 2.0).all() and near["goalie_abs_y"].between(6.0, 7.2).all()
 
 
+def test_angle_off_goal_axis_is_hand_computed() -> None:
+    # Shot tables put the attacked goal at (+52.5, 0).
+    shots = pd.DataFrame({"ball_x": [40.0, 42.5, 52.5, 51.0, 30.0], "ball_y": [0.0, -10.0, 14.0, 1.5, 22.5]})
+    got = compare.angle_off_goal_axis(shots, half_length=52.5)
+    assert got == pytest.approx([0.0, 45.0, 90.0, 45.0, 45.0], abs=1e-9)
+    assert compare.angle_off_goal_axis(shots) == pytest.approx(got)  # the pitch's own half length
+
+
+def test_a_goalie_counts_as_moving_only_while_an_opponent_has_the_ball_at_its_feet() -> None:
+    """Four frames with the ball 13.5 m from the left goal: the goalie running (0.3 m/cycle) or set
+    (0.05) while an opponent is 1.0 m from the ball (within the kickable 0.3 + 0.7 + 0.085 m) or 1.2 m
+    from it (not); the last frame is a kick-in and counts nowhere."""
+    goalie = dict(_core.player_state_bits())["goalie"]
+    frames = pd.DataFrame({
+        "play_mode": ["play_on", "play_on", "play_on", "kick_in_r"],
+        "ball_x": [-40.0] * 4, "ball_y": [5.0] * 4,
+        "l1_state": [goalie | 1] * 4, "l1_x": [-51.0] * 4, "l1_y": [0.0] * 4,
+        "l1_vx": [0.3, 0.05, 0.3, 0.3], "l1_vy": [0.0] * 4,
+        "r2_x": [-41.0, -41.0, -41.2, -41.0], "r2_y": [5.0] * 4,
+    })
+    params = {"player_size": 0.3, "kickable_margin": 0.7, "ball_size": 0.085}
+    samples = compare._goalie_samples(frames, 52.5, goalie, compare._kickable_distance(params))
+    assert samples["opponent_on_ball"].tolist() == [True, True, False]
+    assert samples["goalie_speed"].tolist() == pytest.approx([0.3, 0.05, 0.3])
+    row = compare._goalie_medians(samples, compare.GOALIE_BALL_BINS).set_index("ball_dist").loc["10..15"]
+    assert row["frames"] == 3 and row["held_frames"] == 2 and row["moving_when_held"] == pytest.approx(0.5)
+    assert row["depth"] == pytest.approx(1.5)
+    # A log without server parameters (old formats) falls back to rcssserver 19's: the same 1.085 m.
+    assert compare._kickable_distance({}) == pytest.approx(compare._kickable_distance(params)) == pytest.approx(1.085)
+
+
 @needs_real
 def test_compare_cli_on_the_shared_real_logs(tmp_path: Path) -> None:
     out = tmp_path / "cmp"
@@ -112,8 +143,21 @@ def test_compare_cli_on_the_shared_real_logs(tmp_path: Path) -> None:
     assert doc["real"]["logs"] == 9 and doc["engine"]["logs"] == 2
     assert {c["check"] for c in doc["checks"]} <= {"reach margin <= -1", "reach margin -1..1",
                                                                  "reach margin > 1"}
+    # Real attacks reach the byline: about a third of the real open-play shots come from 75-90 deg off
+    # the goal axis (29 of 73), and score less than those from in front of the goal. And the real
+    # goalies wait at rest for the shot: on the move in 2-6 % of the cycles an opponent has the ball
+    # 10-25 m from their goal (measured independently with a nearest-attacker-within-1-m rule: 2-7 %).
+    angle = {r["bin"]: r for r in doc["angle"]}
+    assert list(angle) == ["0..30", "30..45", "45..60", "60..75", "75..90"]
+    assert sum(r["real_shots"] for r in angle.values()) == doc["real"]["open_play_shots"] == 73
+    assert 0.3 <= angle["75..90"]["real_share"] <= 0.5
+    assert angle["75..90"]["real_rate"] < angle["0..30"]["real_rate"]
+    real_goalie = {r["ball_dist"]: r for r in doc["real"]["goalie_positions"]}
+    for bin_ in ("10..15", "15..20", "20..25"):
+        assert real_goalie[bin_]["held_frames"] > 400 and real_goalie[bin_]["moving_when_held"] < 0.1, bin_
+    assert doc["real"]["goalie_moving_when_held_within_25m"] < 0.08
     for name in ("index.html", "compare.json", "p_goal_by_reach_margin.png", "shot_distances.png",
-                 "goalie_position.png"):
+                 "goalie_position.png", "p_goal_by_angle.png"):
         assert (out / name).stat().st_size > 0, name
     assert len(list((out / "engine-logs").glob("*.rcg.gz"))) == 2
     page = (out / "index.html").read_text()

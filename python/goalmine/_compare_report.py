@@ -62,9 +62,10 @@ def _distance_histogram(c: Comparison, path: Path) -> Path:
 def _goalie_plot(c: Comparison, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.4))
-    for ax, col, label in zip(axes, ("depth", "goalie_abs_y", "ball_abs_y"),
-                              ("goalie depth off its line (m)", "goalie |y| (m)", "ball |y| (m)")):
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.4))
+    for ax, col, label in zip(axes, ("depth", "goalie_abs_y", "ball_abs_y", "moving_when_held"),
+                              ("goalie depth off its line (m)", "goalie |y| (m)", "ball |y| (m)",
+                               "goalie moving, opponent on the ball")):
         for side, colour in ((c.real, REAL_COLOUR), (c.engine, ENGINE_COLOUR)):
             if side.goalie is not None:
                 ax.plot(side.goalie["ball_dist"], side.goalie[col], "o-", color=colour, label=side.name)
@@ -106,6 +107,8 @@ def _table(df: pd.DataFrame, caption: str) -> str:
 
 def write_report(c: Comparison, out: Path) -> list[Path]:
     """Writes the page, the JSON and the plots into ``out``; returns the files written."""
+    from goalmine.compare import GOALIE_MOVING_SPEED
+
     out.mkdir(parents=True, exist_ok=True)
     files = [
         _rate_plot(c.reach_fine, "goalie reach margin (cycles; < 0: the goalie gets there first)",
@@ -113,6 +116,8 @@ def write_report(c: Comparison, out: Path) -> list[Path]:
         _rate_plot(c.distance, "shot distance to the goal centre (m)", "P(goal) by distance",
                    out / "p_goal_by_distance.png"),
         _distance_histogram(c, out / "shot_distances.png"),
+        _rate_plot(c.angle, "shot angle off the goal axis (degrees; 90: on the goal line)",
+                   "P(goal) by the angle off the goal axis", out / "p_goal_by_angle.png"),
     ]
     summary = c.to_json_dict()
     real, engine = summary["real"], summary["engine"]
@@ -150,13 +155,21 @@ def write_report(c: Comparison, out: Path) -> list[Path]:
                        report.figure(files[0].name, "P(goal) by reach margin, real vs engine")),
         report.section("Where shots come from", headline, _table(c.distance, "P(goal) by distance (m)"),
                        report.figure(files[1].name, "P(goal) by distance"),
-                       report.figure(files[2].name, "Histogram of shot distances")),
+                       report.figure(files[2].name, "Histogram of shot distances"),
+                       _table(c.angle, "P(goal) and share of shots by the angle off the goal axis (degrees; "
+                              "75..90: from the byline beside the goal)"),
+                       report.figure(files[3].name, "P(goal) by the angle off the goal axis")),
         *replays,
     ]
     if c.real.goalie is not None or c.engine.goalie is not None:
         files.append(_goalie_plot(c, out / "goalie_position.png"))
         tables = [_table(s.goalie, f"{s.name}: medians in play_on") for s in (c.real, c.engine) if s.goalie is not None]
-        parts.append(report.section("Where the goalie stands, where the ball is", *tables,
+        parts.append(report.section("Where the goalie stands, where the ball is",
+                                    report.note("moving_when_held: the share of the held_frames (an opponent has the "
+                                                "ball at its feet) in which the goalie's logged speed is above "
+                                                f"{GOALIE_MOVING_SPEED:g} m/cycle: it is running rather than set "
+                                                "for the shot."),
+                                    *tables,
                                     report.figure(files[-1].name, "Goalie depth and |y|, ball |y|")))
     means = {s.name: s.matches.drop(columns=["log", "teams"]).mean() for s in (c.real, c.engine)
              if s.matches is not None and not s.matches.empty}

@@ -9,9 +9,12 @@ the match and goalie sections are left out. What is compared:
 * P(goal) of open-play shots by the goalie's reach margin (coarse: <= -1, -1..+1, > +1 cycles;
   and finer bins) and by distance, with 95 % Wilson intervals; for each coarse bin with at least
   :data:`MIN_REAL_SHOTS` real shots, whether the engine's rate lies inside the real interval;
+* P(goal) by the shot's angle off the goal axis (0: in front of the goal; 75-90: from the byline
+  beside it), with the share of shots from each angle;
 * the shot distances (histogram, share within 15 m) and the univariate AUC of every variable;
 * where the goalie stands (median depth off its line and |y|) and where the ball is (median |y|)
-  by the ball's distance to the goal, in play_on;
+  by the ball's distance to the goal, in play_on; and how often the goalie is on the move while an
+  opponent has the ball at its feet (real goalies wait at rest for the shot);
 * per match: goals, shots, catches, corners, kick-ins, goal kicks, free kicks, offsides, fouls,
   tackles;
 * with a model file: its calibration on the real shots (mean predicted vs observed goal rate,
@@ -36,16 +39,24 @@ from goalmine.experiment.intervals import wilson_interval as wilson
 from goalmine.analysis import open_play, univariate
 from goalmine.errors import ParamError
 
-__all__ = ["COARSE_REACH_BINS", "Comparison", "MIN_REAL_SHOTS", "compare", "goal_probability", "goal_rates",
-           "log_statistics", "model_calibration", "wilson_interval"]
+__all__ = ["ANGLE_BINS", "COARSE_REACH_BINS", "Comparison", "GOALIE_MOVING_SPEED", "MIN_REAL_SHOTS",
+           "angle_off_goal_axis", "compare", "goal_probability", "goal_rates", "log_statistics", "model_calibration",
+           "wilson_interval"]
 
 #: Reach-margin bins (cycles; negative: the goalie gets to the shot path before the ball).
 COARSE_REACH_BINS: tuple[float, ...] = (-math.inf, -1.0, 1.0, math.inf)
 FINE_REACH_BINS: tuple[float, ...] = (-math.inf, -6.0, -3.0, -1.0, 0.0, 1.0, 3.0, math.inf)
 #: Shot distance bins (m from the goal centre).
 DISTANCE_BINS: tuple[float, ...] = (0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, math.inf)
+#: Bins of the shot's angle off the goal axis (degrees): 75-90 is the byline beside the goal, where a
+#: third of the real helios-base and Cyrus2D shots come from (the goalie on its near post).
+ANGLE_BINS: tuple[float, ...] = (0.0, 30.0, 45.0, 60.0, 75.0, 90.0)
 #: Ball distance bins for the goalie's position (m from the goal it defends).
 GOALIE_BALL_BINS: tuple[float, ...] = (0.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0)
+#: A goalie whose logged speed exceeds this (m/cycle) is on the move. Game logs store the velocity
+#: after the step's decay (rcss-physics 3), so a goalie running flat out shows about 0.4 and one
+#: standing still 0; 0.2 is a goalie still dashing, or one that dashed hard a cycle ago.
+GOALIE_MOVING_SPEED = 0.2
 #: A coarse bin is checked only with at least this many real shots.
 MIN_REAL_SHOTS = 10
 #: Play modes counted per match, by the prefix of their name (each change into one counts once).
@@ -91,24 +102,53 @@ def goal_rates(shots: pd.DataFrame, column: str, edges: Sequence[float]) -> pd.D
     return pd.DataFrame(out)
 
 
-def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int) -> pd.DataFrame:
+def angle_off_goal_axis(shots: pd.DataFrame, half_length: float | None = None) -> np.ndarray[Any, Any]:
+    """Each shot's angle (degrees, 0-90) between the goal axis and the line from the goal centre to the
+    ball: 0 straight in front of the goal, 90 on the goal line. Shot tables put the attacked goal at
+    ``(+half_length, 0)``."""
+    if half_length is None:
+        half_length = dict(_core.pitch_geometry())["half_length"]
+    ahead = half_length - shots["ball_x"].to_numpy(dtype=float)
+    angle: np.ndarray[Any, Any] = np.degrees(np.arctan2(np.abs(shots["ball_y"].to_numpy(dtype=float)),
+                                                        np.maximum(ahead, 0.0)))
+    return angle
+
+
+def _kickable_distance(params: dict[str, Any]) -> float:
+    """Ball-centre to player-centre distance within which the default player type kicks: the log's
+    own server parameters, or rcssserver 19's for a log that does not record them (old formats)."""
+    defaults = _core.server_params("v19")
+    return sum(float(params.get(key, defaults[key])) for key in ("player_size", "kickable_margin", "ball_size"))
+
+
+def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int, kickable: float) -> pd.DataFrame:
     """Per play_on frame and side: the ball's distance to that side's goal, the goalie's depth off its
-    line and |y|, the ball's |y|."""
+    line, |y| and logged speed, the ball's |y|, and whether an opponent of that goalie has the ball
+    within its kickable distance."""
     f = frames[frames["play_mode"] == "play_on"]
+    bx, by = f["ball_x"].to_numpy(), f["ball_y"].to_numpy()
     parts = []
-    for side, goal_x in (("l", -half_length), ("r", half_length)):
+    for side, other, goal_x in (("l", "r", -half_length), ("r", "l", half_length)):
         gx = np.full(len(f), np.nan)
         gy = np.full(len(f), np.nan)
+        speed = np.full(len(f), np.nan)
         for unum in range(1, 12):
             col = f"{side}{unum}_state"
             if col in f.columns:
                 is_goalie = (f[col].to_numpy() & goalie_bit) != 0
                 gx = np.where(is_goalie, f[f"{side}{unum}_x"].to_numpy(), gx)
                 gy = np.where(is_goalie, f[f"{side}{unum}_y"].to_numpy(), gy)
-        bx, by = f["ball_x"].to_numpy(), f["ball_y"].to_numpy()
+                speed = np.where(is_goalie, np.hypot(f[f"{side}{unum}_vx"].to_numpy(), f[f"{side}{unum}_vy"].to_numpy()),
+                                 speed)
+        held = np.zeros(len(f), dtype=bool)
+        for unum in range(1, 12):
+            if f"{other}{unum}_x" in f.columns:
+                near = np.hypot(f[f"{other}{unum}_x"].to_numpy() - bx, f[f"{other}{unum}_y"].to_numpy() - by)
+                held |= near <= kickable
         ok = np.isfinite(gx)
         parts.append(pd.DataFrame({"ball_dist": np.hypot(bx - goal_x, by)[ok], "depth": np.abs(gx - goal_x)[ok],
-                                   "goalie_abs_y": np.abs(gy)[ok], "ball_abs_y": np.abs(by)[ok]}))
+                                   "goalie_abs_y": np.abs(gy)[ok], "ball_abs_y": np.abs(by)[ok],
+                                   "goalie_speed": speed[ok], "opponent_on_ball": held[ok]}))
     return pd.concat(parts, ignore_index=True)
 
 
@@ -118,8 +158,12 @@ def _goalie_medians(samples: pd.DataFrame, edges: Sequence[float]) -> pd.DataFra
     out = []
     for k, label in enumerate(_bin_labels(edges)):
         part = samples[(idx == k) & (dist < edges[-1])]
+        held = part[part["opponent_on_ball"].astype(bool)]
         out.append({"ball_dist": label, "frames": len(part), "depth": part["depth"].median(),
-                    "goalie_abs_y": part["goalie_abs_y"].median(), "ball_abs_y": part["ball_abs_y"].median()})
+                    "goalie_abs_y": part["goalie_abs_y"].median(), "ball_abs_y": part["ball_abs_y"].median(),
+                    "held_frames": len(held),
+                    "moving_when_held": float((held["goalie_speed"] > GOALIE_MOVING_SPEED).mean()) if len(held)
+                    else math.nan})
     return pd.DataFrame(out)
 
 
@@ -136,7 +180,10 @@ def log_statistics(paths: Iterable[str | PathLike[str]], shots: pd.DataFrame | N
     tackles and kicks (the log summary of ``goalmine log info``), and the restarts of
     :data:`RESTARTS` (changes of play mode). ``goalie``: medians over the play_on frames of every log
     of the goalie's depth off its goal line and its |y|, and of the ball's |y|, by the ball's
-    distance to the goal that goalie defends (both goalies)."""
+    distance to the goal that goalie defends (both goalies); ``held_frames``, the frames of the bin in
+    which an opponent of that goalie has the ball within the kickable distance of the log's default
+    player type, and ``moving_when_held``, the share of them in which the goalie's logged speed
+    exceeds :data:`GOALIE_MOVING_SPEED`."""
     half_length = dict(_core.pitch_geometry())["half_length"]
     goalie_bit = dict(_core.player_state_bits())["goalie"]
     per_source = shots.groupby("source").size() if shots is not None and len(shots) else pd.Series(dtype=int)
@@ -144,14 +191,15 @@ def log_statistics(paths: Iterable[str | PathLike[str]], shots: pd.DataFrame | N
     for path in paths:
         summary = logs.info(path, lenient=True)
         log = logs.read(path, lenient=True)
-        samples.append(_goalie_samples(log.frames, half_length, goalie_bit))
+        samples.append(_goalie_samples(log.frames, half_length, goalie_bit, _kickable_distance(log.params)))
         rows.append({"log": str(path), "teams": " vs ".join(t or "?" for t in summary["teams"]),
                      "goals": sum(summary["score"] or (0, 0)),
                      "shots": int(per_source.get(summary["file"], per_source.get(str(path), 0))),
                      "catches": summary["catches"], "tackles": summary["tackles"], "kicks": summary["kicks"],
                      **_restarts(log.playmodes)})
     all_samples = (pd.concat(samples, ignore_index=True) if samples else
-                   pd.DataFrame(columns=["ball_dist", "depth", "goalie_abs_y", "ball_abs_y"]))
+                   pd.DataFrame(columns=["ball_dist", "depth", "goalie_abs_y", "ball_abs_y", "goalie_speed",
+                                         "opponent_on_ball"]))
     return pd.DataFrame(rows), _goalie_medians(all_samples, goalie_edges)
 
 
@@ -215,6 +263,8 @@ class Comparison:
     reach_coarse: pd.DataFrame
     reach_fine: pd.DataFrame
     distance: pd.DataFrame
+    #: P(goal) and the share of shots by the angle off the goal axis (:data:`ANGLE_BINS`).
+    angle: pd.DataFrame
     auc: pd.DataFrame
     calibration: dict[str, Any] | None
     checks: list[dict[str, Any]]
@@ -236,10 +286,12 @@ class Comparison:
                     "matches": records(s.matches),
                     "per_match_means": (None if s.matches is None or s.matches.empty else
                                         s.matches.drop(columns=["log", "teams"]).mean().to_dict()),
-                    "goalie_positions": records(s.goalie)}
+                    "goalie_positions": records(s.goalie),
+                    "goalie_moving_when_held_within_25m": _moving_when_held(s.goalie, 25.0)}
 
         return {"real": side(self.real), "engine": side(self.engine), "reach_coarse": records(self.reach_coarse),
                 "reach_fine": records(self.reach_fine), "distance": records(self.distance),
+                "angle": records(self.angle),
                 "auc": records(self.auc), "calibration": self.calibration, "checks": self.checks,
                 "files": [str(p) for p in self.files], "replays": self.replays}
 
@@ -251,6 +303,31 @@ def _rates_side_by_side(real: pd.DataFrame, engine: pd.DataFrame, column: str,
                          "real_low": r["low"], "real_high": r["high"], "engine_shots": e["shots"],
                          "engine_goals": e["goals"], "engine_rate": e["rate"], "engine_low": e["low"],
                          "engine_high": e["high"]})
+
+
+def _moving_when_held(goalie: pd.DataFrame | None, within: float) -> float | None:
+    """The share of the frames with an opponent on the ball within ``within`` m of the goal (whole bins
+    of :data:`GOALIE_BALL_BINS`) in which the goalie is on the move; None without such frames."""
+    if goalie is None:
+        return None
+    rows = goalie.iloc[:sum(1 for hi in GOALIE_BALL_BINS[1:] if hi <= within)]
+    held = rows["held_frames"].to_numpy(dtype=float)
+    if held.sum() == 0:
+        return None
+    return float(np.nansum(held * rows["moving_when_held"].to_numpy(dtype=float)) / held.sum())
+
+
+def _angle_rates(real: pd.DataFrame, engine: pd.DataFrame) -> pd.DataFrame:
+    """P(goal) by :data:`ANGLE_BINS` side by side, with each side's share of its open-play shots."""
+    def with_angle(shots: pd.DataFrame) -> pd.DataFrame:
+        return shots.assign(angle_off_goal_axis=angle_off_goal_axis(shots) if len(shots) else np.zeros(0))
+
+    out = _rates_side_by_side(with_angle(real), with_angle(engine), "angle_off_goal_axis", ANGLE_BINS)
+    for who in ("real", "engine"):
+        total = out[f"{who}_shots"].sum()
+        out.insert(out.columns.get_loc(f"{who}_shots"), f"{who}_share",
+                   out[f"{who}_shots"] / total if total else math.nan)
+    return out
 
 
 def _checks(coarse: pd.DataFrame) -> list[dict[str, Any]]:
@@ -304,6 +381,7 @@ def compare(real: Iterable[str | PathLike[str]], *, engine_logs: Iterable[str | 
     coarse = _rates_side_by_side(real_side.shots, engine_side.shots, "goalie_reach_margin", COARSE_REACH_BINS)
     fine = _rates_side_by_side(real_side.shots, engine_side.shots, "goalie_reach_margin", FINE_REACH_BINS)
     dist = _rates_side_by_side(real_side.shots, engine_side.shots, "dist_ball_goal_centre", DISTANCE_BINS)
+    angle = _angle_rates(real_side.shots, engine_side.shots)
     ua = univariate(real_side.shots, n_boot=n_boot, seed=seed, min_class_rows=0)
     ub = univariate(engine_side.shots, n_boot=n_boot, seed=seed, min_class_rows=0)
     auc = pd.DataFrame({"variable": ua["variable"], "real_auc": ua["auc"], "real_low": ua["auc_lo"],
@@ -314,7 +392,7 @@ def compare(real: Iterable[str | PathLike[str]], *, engine_logs: Iterable[str | 
         from goalmine.models import load_model
 
         calibration = model_calibration(load_model(Path(model)), real_side.shots, seed=seed)
-    result = Comparison(real_side, engine_side, coarse, fine, dist, auc, calibration, _checks(coarse))
+    result = Comparison(real_side, engine_side, coarse, fine, dist, angle, auc, calibration, _checks(coarse))
     if out_dir is not None:
         from goalmine._compare_report import write_report
 

@@ -89,6 +89,14 @@ def compare_cmd(
                   f"{fmt(s['goal_rate'], '.2f', missing='-')}, {fmt(s['share_within_15m'], '.2f', missing='-')} "
                   f"within 15 m, median {fmt(s['median_distance'], '.1f', missing='-')} m",
                   highlight=False)
+    for who in ("real", "engine"):
+        byline = result.angle.iloc[-1]
+        shots, goals = int(byline[f"{who}_shots"]), int(byline[f"{who}_goals"])
+        moving = summary[who]["goalie_moving_when_held_within_25m"]
+        out.print(f"{who}: {fmt(byline[f'{who}_share'], '.0%', missing='-')} of the shots from the byline "
+                  f"({byline['bin']} deg off the goal axis), {goals}/{shots} scored; goalie on the move in "
+                  f"{fmt(moving, '.0%', missing='-')} of the cycles an opponent has the ball within 25 m",
+                  highlight=False)
     if result.calibration is not None:
         c = result.calibration
         out.print(f"model {c['model']} on {c['shots']} real shots: mean predicted {c['mean_predicted']:.3f} vs observed "
