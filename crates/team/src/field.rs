@@ -71,6 +71,21 @@ const RELEASE_PRESS: f64 = 3.0;
 /// (no clear dribble) takes a pass at a risk rather than keep the ball.
 const RISKY_PRESS: f64 = 3.5;
 
+/// Within this distance of our goal line (m), and wider than
+/// [`CONTAIN_Y`], an opponent on the ball is not closed down: the defence
+/// lets him run at the byline and guards the area. Real defences do so: in
+/// the shared helios-base and Cyrus2D logs a carrier within 16.5 m of the
+/// goal line and wider than 18 m has his nearest opponent a median 4.5-8.5 m
+/// away (ours 2.3-3.0 m when our quickest man went at him), 4-7 of them in
+/// the area; 58 % of the real carriers who get the ball on a wing 6-22 m from
+/// the line dribble on to the byline beside the goal, where 40 % of the
+/// real shots come from (`goalmine compare`, the angle off the goal axis).
+const CONTAIN_DEPTH: f64 = 22.0;
+/// |y| (m) beyond which a carrier near our goal line is contained: the
+/// width of the area less 2 m (nearer the goal, real defenders close down,
+/// a median 3 m away).
+const CONTAIN_Y: f64 = 18.0;
+
 /// Attackers are marked man to man only this close to our goal (x, own
 /// coordinates: the last 22.5 m); farther out the defence holds its zones
 /// and presses the ball, as real defences do.
@@ -82,6 +97,16 @@ const MARK_ZONE_X: f64 = -30.0;
 /// gains no x.
 pub(crate) fn attack_value(p: Vec2) -> f64 {
     p.x + 1.5 * (SHOOTING_ZONE - p.dist(OPP_GOAL)).max(0.0)
+}
+
+/// Whether the opponents have the ball (at one's feet, or one gets to it
+/// first) beside our area, within [`CONTAIN_DEPTH`] of our goal line and
+/// wider than [`CONTAIN_Y`]: then our quickest man does not go for it (a
+/// tackle in reach is still made, and the lane blocker stands goal-side).
+pub(crate) fn lets_the_winger_run(s: &Situation) -> bool {
+    let ball = s.seen_ball;
+    let theirs = s.opp_can_kick || s.opp_t < s.our_t;
+    theirs && ball.x < -pitch::HALF_LENGTH + CONTAIN_DEPTH && ball.y.abs() > CONTAIN_Y
 }
 
 /// x (m, own coordinates) of the ball from which the attack fills the box:
@@ -189,7 +214,7 @@ impl Team {
             return Some(t);
         }
         let mate_in_control = (1..11).any(|j| j != k && self.sit.mate_kickable[j] && !self.barred(j));
-        if !mate_in_control && self.chaser() == Some(k) {
+        if !mate_in_control && self.chaser() == Some(k) && !lets_the_winger_run(&self.sit) {
             return self.chase(obs, k);
         }
         self.position_in_play(obs, k, mate_in_control)

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0x8e3d_1dee_6883_7045, 0x6f2f_d791_364a_0d44, 0x4b45_3f0b_fb5e_53f6);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0xd500_af1a_b09f_5388, 0x8a57_475a_2139_071b, 0x167d_1a26_e09c_c869);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {

@@ -17,7 +17,7 @@ mod reach;
 mod source;
 
 pub use kok::{check_kok_model, kok_decision, KokOptions, KokPolicy, KOK_DEFAULT_THRESHOLD};
-pub use naive::NaivePolicy;
+pub use naive::{NaivePolicy, MIN_OPENING_DEG as NAIVE_MIN_OPENING_DEG};
 pub use paper::{
     check_width, goal_targets, load_bound_model, paper_decision, paper_view, refit_sigma, PaperOptions, PaperPolicy, PaperView, ShotDecision, SigmaChoice,
     TargetScan, TargetView, MAX_POINTS, REFIT_SEED, REFIT_TRIALS,

@@ -1,11 +1,22 @@
 //! The policy every team can use without a model or a reach test: shoot on
-//! sight within a distance, at the corner farther from the goalie.
+//! sight within a distance, where the goal mouth is open enough to aim at,
+//! at the corner farther from the goalie.
 
 use super::{goal_in_range, post_inset, ShootPolicy, ShotPlan};
-use goalmine_core::{PlayerId, Vec2};
+use goalmine_core::{normalize_angle, PlayerId, Vec2};
 use goalmine_engine::Observation;
 
-/// Shoots when within `max_distance` of the goal centre, at the corner farther
+/// The narrowest goal mouth (degrees between the posts, seen from the ball)
+/// the naive shooter shoots at. From the byline beside the goal the mouth is
+/// 5-10 degrees and the goalie on its near post covers it: the goalie bench
+/// conceded none of 25 near-post shots from 75-85 deg at 12 m (`mid` and
+/// `elite`), and a naive shooter let run to the byline had a third of its
+/// shots caught there (mid vs mid, 20 matches: 4.5 of 13.4 a match). The
+/// reach and model policies weigh such shots themselves.
+pub const MIN_OPENING_DEG: f64 = 15.0;
+
+/// Shoots when within `max_distance` of the goal centre and the goal mouth
+/// is at least [`MIN_OPENING_DEG`] wide from the ball, at the corner farther
 /// from the goalie, at full speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NaivePolicy {
@@ -22,6 +33,9 @@ impl ShootPolicy for NaivePolicy {
         let frame = obs.frame;
         let sp = &obs.profile.server;
         let hw = sp.goal_half_width();
+        if opening_deg(ball, goal, hw) < MIN_OPENING_DEG {
+            return None;
+        }
         let y = hw - post_inset(hw, distance);
         let (left, right) = (Vec2::new(goal.x, -y), Vec2::new(goal.x, y));
         // The corner farther from the goalie; without a goalie, the far post.
@@ -31,3 +45,10 @@ impl ShootPolicy for NaivePolicy {
     }
 }
 
+
+/// The angle (degrees) between the posts of the goal at `goal` (half width
+/// `hw`) as seen from `ball`.
+fn opening_deg(ball: Vec2, goal: Vec2, hw: f64) -> f64 {
+    let (a, b) = (Vec2::new(goal.x, hw) - ball, Vec2::new(goal.x, -hw) - ball);
+    normalize_angle(a.angle() - b.angle()).abs().to_degrees()
+}

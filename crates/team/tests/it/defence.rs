@@ -96,3 +96,60 @@ fn a_defender_tackling_at_its_byline_sends_the_ball_out_not_across_its_goal() {
     }
     assert!(p.x > -pitch::HALF_LENGTH || p.y.abs() > w.profile.server.goal_half_width() + 3.0, "towards our goal: {p:?}");
 }
+
+/// Our field players' nearest distance to the ball after `cycles` steps in
+/// which only the left side's `elite` team acts, and its first touch if any.
+fn closing_down(w: &mut World, cycles: u32) -> (Option<(u32, PlayerId, &'static str)>, f64) {
+    let mut left = Team::new(L, &preset("elite").unwrap(), 1);
+    let mut frame = Frame::empty();
+    let mut touches = Touches::default();
+    for _ in 0..cycles {
+        w.write_frame(&mut frame);
+        let mut commands = [ClientCommand::NONE; 22];
+        for (i, c) in commands.iter_mut().enumerate() {
+            let me = PlayerId::from_index(i);
+            if w.players[i].enabled && me.side == L {
+                let obs = Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
+                *c = left.act(&obs);
+            }
+        }
+        goalmine_engine::step(w, &commands, &mut touches);
+        if !touches.0.is_empty() || w.play_mode != PlayMode::PlayOn {
+            break;
+        }
+    }
+    let nearest = (1..11).map(|i| w.players[i].pos.dist(w.ball.pos)).fold(f64::MAX, f64::min);
+    (touches.0.first().copied(), nearest)
+}
+
+/// An attacker holding the ball `ball`, 0.6 m goal-side of him; our left
+/// back 3.9 m from it, towards our goal; two centre backs and the goalie.
+fn carrier_scene(ball: Vec2, back: Vec2) -> World {
+    let players = [
+        (pid(L, 1), Vec2::new(-51.5, 0.0), 0.0),
+        (pid(L, 2), back, 90.0),
+        (pid(L, 3), Vec2::new(-47.0, -8.0), 0.0),
+        (pid(L, 4), Vec2::new(-47.0, 2.0), 0.0),
+        (pid(R, 9), ball + Vec2::new(0.6, 0.0), 180.0),
+        (pid(R, 10), Vec2::new(-40.0, 0.0), 180.0),
+    ];
+    let mut w = world_with(quiet(Profile::v19()), &players);
+    goalmine_engine::trainer::place_ball(&mut w, ball, Vec2::ZERO);
+    w
+}
+
+#[test]
+fn a_winger_beside_our_area_is_let_run_and_a_carrier_in_front_of_it_is_closed_down() {
+    // Beside the area, 10.3 m from our goal line and 25 m wide: nobody goes
+    // at him (real defenders stand a median 4.5-8.5 m off such a carrier and
+    // guard the area); our nearest man stays off and makes no tackle.
+    let mut wide = carrier_scene(Vec2::new(-42.2, -25.0), Vec2::new(-44.5, -22.0));
+    let (touch, nearest) = closing_down(&mut wide, 12);
+    assert!(touch.is_none(), "a touch of the contained winger's ball: {touch:?}");
+    assert!(nearest > 3.0, "our nearest man closed to {nearest:.2} m of a winger beside the area");
+    // In front of the area, 16.3 m from the line and 8 m wide, the same
+    // defender goes at the carrier (real ones stand a median 3 m off there).
+    let mut central = carrier_scene(Vec2::new(-36.2, -8.0), Vec2::new(-38.5, -5.0));
+    let (touch, nearest) = closing_down(&mut central, 12);
+    assert!(touch.is_some() || nearest < 1.5, "nobody closed down a carrier in front of the area: {nearest:.2} m, {touch:?}");
+}

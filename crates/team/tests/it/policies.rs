@@ -44,6 +44,23 @@ fn naive_shoots_at_the_left_goal_for_the_right_team() {
     assert!(plan.target.y < -5.0, "{plan:?}");
 }
 
+#[test]
+fn naive_does_not_shoot_from_the_byline_where_the_goal_mouth_is_a_sliver() {
+    // From (51, 14), 14.1 m out: the posts at y = +-7.01 are 8.0 deg apart
+    // (atan(21.01 / 1.5) - atan(6.99 / 1.5)); from (44, 10), 13.1 m out, 44.1 deg
+    // (atan(17.01 / 8.5) - atan(2.99 / 8.5)).
+    let shooter = pid(L, 9);
+    let decide = |ball: Vec2| {
+        let mut w = world_with(Profile::v19(), &[(shooter, ball - Vec2::new(0.5, 0.0), 0.0), (pid(R, 1), Vec2::new(51.0, 6.0), 180.0)]);
+        goalmine_engine::trainer::place_ball(&mut w, ball, Vec2::ZERO);
+        let f = frame_of(&w);
+        let obs = Observation { frame: &f, me: shooter, profile: &w.profile, player_types: &w.player_types };
+        NaivePolicy { max_distance: 25.0 }.decide(&obs, shooter)
+    };
+    assert!(decide(Vec2::new(51.0, 14.0)).is_none(), "a shot from the byline at an 8.0 deg mouth");
+    assert!(decide(Vec2::new(44.0, 10.0)).is_some(), "no shot at a 44.1 deg mouth 13 m out");
+}
+
 fn reach_decision(goalie: Vec2, defenders: &[Vec2], ball: Vec2) -> Option<goalmine_team::ShotPlan> {
     let shooter = pid(L, 9);
     let mut players = vec![(shooter, ball - Vec2::new(0.5, 0.0), 0.0), (pid(R, 1), goalie, 180.0)];
