@@ -117,7 +117,10 @@ def test_a_goalie_counts_as_moving_only_while_an_opponent_has_the_ball_at_its_fe
         "ball_x": [-40.0] * 4, "ball_y": [5.0] * 4,
         "l1_state": [goalie | 1] * 4, "l1_x": [-51.0] * 4, "l1_y": [0.0] * 4,
         "l1_vx": [0.3, 0.05, 0.3, 0.3], "l1_vy": [0.0] * 4,
-        "r2_x": [-41.0, -41.0, -41.2, -41.0], "r2_y": [5.0] * 4,
+        "r2_state": [1] * 4, "r2_x": [-41.0, -41.0, -41.2, -41.0], "r2_y": [5.0] * 4,
+        # a disconnected opponent (state 0) parked on the ball holds nothing
+        "r3_state": [0] * 4, "r3_x": [-40.0] * 4, "r3_y": [5.0] * 4,
+        **{f"r{u}_{v}": [0.0] * 4 for u in (2, 3) for v in ("vx", "vy")},
     })
     params = {"player_size": 0.3, "kickable_margin": 0.7, "ball_size": 0.085}
     samples = compare._goalie_samples(frames, 52.5, goalie, compare._kickable_distance(params))

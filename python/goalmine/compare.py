@@ -142,9 +142,11 @@ def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int, k
                                  speed)
         held = np.zeros(len(f), dtype=bool)
         for unum in range(1, 12):
-            if f"{other}{unum}_x" in f.columns:
+            if f"{other}{unum}_state" in f.columns:
+                # A player the log shows disabled (state 0: not connected) holds nothing.
+                on = f[f"{other}{unum}_state"].to_numpy() != 0
                 near = np.hypot(f[f"{other}{unum}_x"].to_numpy() - bx, f[f"{other}{unum}_y"].to_numpy() - by)
-                held |= near <= kickable
+                held |= on & (near <= kickable)
         ok = np.isfinite(gx)
         parts.append(pd.DataFrame({"ball_dist": np.hypot(bx - goal_x, by)[ok], "depth": np.abs(gx - goal_x)[ok],
                                    "goalie_abs_y": np.abs(gy)[ok], "ball_abs_y": np.abs(by)[ok],

@@ -45,7 +45,6 @@ impl ShootPolicy for NaivePolicy {
     }
 }
 
-
 /// The angle (degrees) between the posts of the goal at `goal` (half width
 /// `hw`) as seen from `ball`.
 fn opening_deg(ball: Vec2, goal: Vec2, hw: f64) -> f64 {
