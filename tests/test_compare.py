@@ -131,6 +131,17 @@ def test_a_goalie_counts_as_moving_only_while_an_opponent_has_the_ball_at_its_fe
     assert row["depth"] == pytest.approx(1.5)
     # A log without server parameters (old formats) falls back to rcssserver 19's: the same 1.085 m.
     assert compare._kickable_distance({}) == pytest.approx(compare._kickable_distance(params)) == pytest.approx(1.085)
+    # A heterogeneous type's own margin: type 1 with a 0.9 m margin kicks from 1.285 m, so the
+    # opponent 1.2 m from the ball has it too.
+    by_type = compare._kickable_by_type(params, [{"id": 0, "kickable_margin": 0.7}, {"id": 1, "kickable_margin": 0.9}])
+    assert by_type == pytest.approx({0: 1.085, 1: 1.285})
+    hetero = compare._goalie_samples(frames.assign(r2_type=1), 52.5, goalie, 1.085, by_type)
+    assert hetero["opponent_on_ball"].tolist() == [True, True, True]
+    # A log whose players never move (a format without velocities) tells nothing of the goalie's motion.
+    still = frames.assign(l1_vx=0.0)
+    row = compare._goalie_medians(compare._goalie_samples(still, 52.5, goalie, 1.085), compare.GOALIE_BALL_BINS)
+    assert row.set_index("ball_dist").loc["10..15", "held_frames"] == 2
+    assert math.isnan(row.set_index("ball_dist").loc["10..15", "moving_when_held"])
 
 
 @needs_real
@@ -146,8 +157,8 @@ def test_compare_cli_on_the_shared_real_logs(tmp_path: Path) -> None:
     assert doc["real"]["logs"] == 9 and doc["engine"]["logs"] == 2
     assert {c["check"] for c in doc["checks"]} <= {"reach margin <= -1", "reach margin -1..1",
                                                                  "reach margin > 1"}
-    # Real attacks reach the byline: about a third of the real open-play shots come from 75-90 deg off
-    # the goal axis (29 of 73), and score less than those from in front of the goal. And the real
+    # Real attacks reach the byline: 40 % of the real open-play shots come from 75-90 deg off the goal
+    # axis (29 of 73), and score less than those from in front of the goal. And the real
     # goalies wait at rest for the shot: on the move in 2-6 % of the cycles an opponent has the ball
     # 10-25 m from their goal (measured independently with a nearest-attacker-within-1-m rule: 2-7 %).
     angle = {r["bin"]: r for r in doc["angle"]}
@@ -185,3 +196,23 @@ def test_compare_without_logs_or_an_engine_side_says_so(tmp_path: Path) -> None:
     (tmp_path / "a.rcg").write_text("ULG5\n")
     result = CliRunner().invoke(app, ["compare", str(tmp_path)])
     assert result.exit_code == 2 and "nothing to compare with" in result.output
+
+
+@needs_real
+def test_compare_against_an_engine_shots_table_alone_has_angles_but_no_goalie_section(tmp_path: Path) -> None:
+    """With only an engine shots table there are no engine frames: the angle table is there for both
+    sides, the goalie's motion only for the real one, and the command prints '-' for the engine's."""
+    rcg = HELIOS / "20261213191635-HELIOS_A_3-vs-HELIOS_B_3.rcg.gz"
+    table = tmp_path / "engine.parquet"
+    data.write_shots(data.extract([rcg]).shots, table)
+    result = CliRunner().invoke(app, ["compare", str(rcg), "--engine-shots", str(table), "--no-replays"])
+    assert result.exit_code == 0, result.output
+    assert "engine:" in result.output and "goalie on the move in -" in " ".join(result.output.split())
+    c = compare.compare([rcg], engine_shots=table, n_boot=10)
+    doc = c.to_json_dict()
+    assert doc["engine"]["goalie_moving_when_held_within_25m"] is None
+    assert doc["real"]["goalie_moving_when_held_within_25m"] is not None
+    # The same shots on both sides: the same angle table, shares summing to one.
+    for row in doc["angle"]:
+        assert row["real_shots"] == row["engine_shots"] and row["real_goals"] == row["engine_goals"]
+    assert sum(r["engine_share"] for r in doc["angle"]) == pytest.approx(1.0)

@@ -48,8 +48,8 @@ COARSE_REACH_BINS: tuple[float, ...] = (-math.inf, -1.0, 1.0, math.inf)
 FINE_REACH_BINS: tuple[float, ...] = (-math.inf, -6.0, -3.0, -1.0, 0.0, 1.0, 3.0, math.inf)
 #: Shot distance bins (m from the goal centre).
 DISTANCE_BINS: tuple[float, ...] = (0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0, math.inf)
-#: Bins of the shot's angle off the goal axis (degrees): 75-90 is the byline beside the goal, where a
-#: third of the real helios-base and Cyrus2D shots come from (the goalie on its near post).
+#: Bins of the shot's angle off the goal axis (degrees): 75-90 is the byline beside the goal, where 40 %
+#: of the open-play shots of the shared helios-base and Cyrus2D logs come from (the goalie on its near post).
 ANGLE_BINS: tuple[float, ...] = (0.0, 30.0, 45.0, 60.0, 75.0, 90.0)
 #: Ball distance bins for the goalie's position (m from the goal it defends).
 GOALIE_BALL_BINS: tuple[float, ...] = (0.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0)
@@ -114,19 +114,35 @@ def angle_off_goal_axis(shots: pd.DataFrame, half_length: float | None = None) -
     return angle
 
 
-def _kickable_distance(params: dict[str, Any]) -> float:
-    """Ball-centre to player-centre distance within which the default player type kicks: the log's
-    own server parameters, or rcssserver 19's for a log that does not record them (old formats)."""
+def _kickable_distance(params: dict[str, Any], player_type: dict[str, Any] | None = None) -> float:
+    """Ball-centre to player-centre distance within which a player of ``player_type`` (a row of the
+    log's player types; None: the default type) kicks: the log's own parameters, or rcssserver 19's
+    for a log that does not record them (old formats)."""
     defaults = _core.server_params("v19")
-    return sum(float(params.get(key, defaults[key])) for key in ("player_size", "kickable_margin", "ball_size"))
+    row = {**defaults, **params, **(player_type or {})}
+    return sum(float(row[key]) for key in ("player_size", "kickable_margin", "ball_size"))
 
 
-def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int, kickable: float) -> pd.DataFrame:
+def _kickable_by_type(params: dict[str, Any], player_types: Sequence[dict[str, Any]]) -> dict[int, float]:
+    """Each heterogeneous player type's kickable distance, by type id."""
+    return {int(t["id"]): _kickable_distance(params, t) for t in player_types if "id" in t}
+
+
+def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int, kickable: float,
+                    kickable_by_type: dict[int, float] | None = None) -> pd.DataFrame:
     """Per play_on frame and side: the ball's distance to that side's goal, the goalie's depth off its
     line, |y| and logged speed, the ball's |y|, and whether an opponent of that goalie has the ball
-    within its kickable distance."""
+    within his kickable distance (his type's, ``kickable`` for a type not listed). A log whose players
+    never move (a format without velocities) gives the goalie no speed (NaN)."""
     f = frames[frames["play_mode"] == "play_on"]
     bx, by = f["ball_x"].to_numpy(), f["ball_y"].to_numpy()
+    velocity_cols = [c for c in f.columns if c.endswith(("_vx", "_vy")) and c[:1] in "lr"]
+    has_velocity = bool(len(f)) and any(bool(np.any(f[c].to_numpy() != 0.0)) for c in velocity_cols)
+    # Kickable distance by type id, any id not listed at ``kickable``.
+    lut = np.full(max(kickable_by_type or {0: 0.0}) + 1, kickable)
+    for tid, dist in (kickable_by_type or {}).items():
+        if tid >= 0:
+            lut[tid] = dist
     parts = []
     for side, other, goal_x in (("l", "r", -half_length), ("r", "l", half_length)):
         gx = np.full(len(f), np.nan)
@@ -138,15 +154,21 @@ def _goalie_samples(frames: pd.DataFrame, half_length: float, goalie_bit: int, k
                 is_goalie = (f[col].to_numpy() & goalie_bit) != 0
                 gx = np.where(is_goalie, f[f"{side}{unum}_x"].to_numpy(), gx)
                 gy = np.where(is_goalie, f[f"{side}{unum}_y"].to_numpy(), gy)
-                speed = np.where(is_goalie, np.hypot(f[f"{side}{unum}_vx"].to_numpy(), f[f"{side}{unum}_vy"].to_numpy()),
-                                 speed)
+                if has_velocity:
+                    speed = np.where(is_goalie, np.hypot(f[f"{side}{unum}_vx"].to_numpy(),
+                                                         f[f"{side}{unum}_vy"].to_numpy()), speed)
         held = np.zeros(len(f), dtype=bool)
         for unum in range(1, 12):
             if f"{other}{unum}_state" in f.columns:
                 # A player the log shows disabled (state 0: not connected) holds nothing.
                 on = f[f"{other}{unum}_state"].to_numpy() != 0
+                reach = np.full(len(f), kickable)
+                if f"{other}{unum}_type" in f.columns:
+                    types = f[f"{other}{unum}_type"].to_numpy().astype(int)
+                    known = (types >= 0) & (types < len(lut))
+                    reach = np.where(known, lut[np.clip(types, 0, len(lut) - 1)], kickable)
                 near = np.hypot(f[f"{other}{unum}_x"].to_numpy() - bx, f[f"{other}{unum}_y"].to_numpy() - by)
-                held |= on & (near <= kickable)
+                held |= on & (near <= reach)
         ok = np.isfinite(gx)
         parts.append(pd.DataFrame({"ball_dist": np.hypot(bx - goal_x, by)[ok], "depth": np.abs(gx - goal_x)[ok],
                                    "goalie_abs_y": np.abs(gy)[ok], "ball_abs_y": np.abs(by)[ok],
@@ -161,11 +183,12 @@ def _goalie_medians(samples: pd.DataFrame, edges: Sequence[float]) -> pd.DataFra
     for k, label in enumerate(_bin_labels(edges)):
         part = samples[(idx == k) & (dist < edges[-1])]
         held = part[part["opponent_on_ball"].astype(bool)]
+        speed = held["goalie_speed"].to_numpy(dtype=float)
+        speed = speed[np.isfinite(speed)]
         out.append({"ball_dist": label, "frames": len(part), "depth": part["depth"].median(),
                     "goalie_abs_y": part["goalie_abs_y"].median(), "ball_abs_y": part["ball_abs_y"].median(),
                     "held_frames": len(held),
-                    "moving_when_held": float((held["goalie_speed"] > GOALIE_MOVING_SPEED).mean()) if len(held)
-                    else math.nan})
+                    "moving_when_held": float(np.mean(speed > GOALIE_MOVING_SPEED)) if speed.size else math.nan})
     return pd.DataFrame(out)
 
 
@@ -183,9 +206,9 @@ def log_statistics(paths: Iterable[str | PathLike[str]], shots: pd.DataFrame | N
     :data:`RESTARTS` (changes of play mode). ``goalie``: medians over the play_on frames of every log
     of the goalie's depth off its goal line and its |y|, and of the ball's |y|, by the ball's
     distance to the goal that goalie defends (both goalies); ``held_frames``, the frames of the bin in
-    which an opponent of that goalie has the ball within the kickable distance of the log's default
-    player type, and ``moving_when_held``, the share of them in which the goalie's logged speed
-    exceeds :data:`GOALIE_MOVING_SPEED`."""
+    which an opponent of that goalie has the ball within his kickable distance (his player type's,
+    from the log's own parameters), and ``moving_when_held``, the share of them in which the goalie's
+    logged speed exceeds :data:`GOALIE_MOVING_SPEED` (NaN for a log without velocities)."""
     half_length = dict(_core.pitch_geometry())["half_length"]
     goalie_bit = dict(_core.player_state_bits())["goalie"]
     per_source = shots.groupby("source").size() if shots is not None and len(shots) else pd.Series(dtype=int)
@@ -193,7 +216,8 @@ def log_statistics(paths: Iterable[str | PathLike[str]], shots: pd.DataFrame | N
     for path in paths:
         summary = logs.info(path, lenient=True)
         log = logs.read(path, lenient=True)
-        samples.append(_goalie_samples(log.frames, half_length, goalie_bit, _kickable_distance(log.params)))
+        samples.append(_goalie_samples(log.frames, half_length, goalie_bit, _kickable_distance(log.params),
+                                       _kickable_by_type(log.params, log.player_types)))
         rows.append({"log": str(path), "teams": " vs ".join(t or "?" for t in summary["teams"]),
                      "goals": sum(summary["score"] or (0, 0)),
                      "shots": int(per_source.get(summary["file"], per_source.get(str(path), 0))),

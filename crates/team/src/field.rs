@@ -77,13 +77,14 @@ const RISKY_PRESS: f64 = 3.5;
 /// the shared helios-base and Cyrus2D logs a carrier within 16.5 m of the
 /// goal line and wider than 18 m has his nearest opponent a median 4.5-8.5 m
 /// away (ours 2.3-3.0 m when our quickest man went at him), 4-7 of them in
-/// the area; 58 % of the real carriers who get the ball on a wing 6-22 m from
-/// the line dribble on to the byline beside the goal, where 40 % of the
-/// real shots come from (`goalmine compare`, the angle off the goal axis).
+/// the area; 16.5-22.5 m out, 3.6 m at |y| 18-24 and 6.2 m wider (ours 2.5
+/// and 3.1). 58 % of the real carriers who get the ball on a wing 6-22 m
+/// from the line dribble on to the byline beside the goal, where 40 % of
+/// the real shots come from (`goalmine compare`, the angle off the goal axis).
 const CONTAIN_DEPTH: f64 = 22.0;
 /// |y| (m) beyond which a carrier near our goal line is contained: the
-/// width of the area less 2 m (nearer the goal, real defenders close down,
-/// a median 3 m away).
+/// half-width of the area (20.16 m) less 2 m (nearer the goal, real
+/// defenders close down, a median 3 m away).
 const CONTAIN_Y: f64 = 18.0;
 
 /// Attackers are marked man to man only this close to our goal (x, own
@@ -103,6 +104,8 @@ pub(crate) fn attack_value(p: Vec2) -> f64 {
 /// first) beside our area, within [`CONTAIN_DEPTH`] of our goal line and
 /// wider than [`CONTAIN_Y`]: then our quickest man does not go for it (a
 /// tackle in reach is still made, and the lane blocker stands goal-side).
+/// The place is the seen ball's, as the chase that it stops uses; who has
+/// the ball at his feet is the team's current view (`opp_can_kick`).
 pub(crate) fn lets_the_winger_run(s: &Situation) -> bool {
     let ball = s.seen_ball;
     let theirs = s.opp_can_kick || s.opp_t < s.our_t;

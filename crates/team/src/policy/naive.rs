@@ -12,6 +12,9 @@ use goalmine_engine::Observation;
 /// conceded none of 25 near-post shots from 75-85 deg at 12 m (`mid` and
 /// `elite`), and a naive shooter let run to the byline had a third of its
 /// shots caught there (mid vs mid, 20 matches: 4.5 of 13.4 a match). The
+/// limit also keeps the longer-range presets from shooting far out on a
+/// wing (more than 65 deg off the goal axis at 24 m, 70 deg at 20 m) and
+/// lets through the byline shots nearer the posts (81 deg at 12 m). The
 /// reach and model policies weigh such shots themselves.
 pub const MIN_OPENING_DEG: f64 = 15.0;
 

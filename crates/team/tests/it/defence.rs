@@ -123,7 +123,8 @@ fn closing_down(w: &mut World, cycles: u32) -> (Option<(u32, PlayerId, &'static 
 }
 
 /// An attacker holding the ball `ball`, 0.6 m goal-side of him; our left
-/// back 3.9 m from it, towards our goal; two centre backs and the goalie.
+/// back `back` (3.8 m from it in both scenes, towards our goal); two centre
+/// backs and the goalie.
 fn carrier_scene(ball: Vec2, back: Vec2) -> World {
     let players = [
         (pid(L, 1), Vec2::new(-51.5, 0.0), 0.0),

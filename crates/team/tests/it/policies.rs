@@ -59,6 +59,9 @@ fn naive_does_not_shoot_from_the_byline_where_the_goal_mouth_is_a_sliver() {
     };
     assert!(decide(Vec2::new(51.0, 14.0)).is_none(), "a shot from the byline at an 8.0 deg mouth");
     assert!(decide(Vec2::new(44.0, 10.0)).is_some(), "no shot at a 44.1 deg mouth 13 m out");
+    // Either side of the 15 deg limit, 12 m out: (50.4, 11.8) sees 17.3 deg, (50.8, 11.9) 14.0 deg.
+    assert!(decide(Vec2::new(50.4, 11.8)).is_some(), "no shot at a 17.3 deg mouth");
+    assert!(decide(Vec2::new(50.8, 11.9)).is_none(), "a shot at a 14.0 deg mouth");
 }
 
 fn reach_decision(goalie: Vec2, defenders: &[Vec2], ball: Vec2) -> Option<goalmine_team::ShotPlan> {
