@@ -24,9 +24,9 @@ impl EventSink for Touches {
 }
 
 /// Steps in which only the left side's `elite` team acts (the right side's
-/// players stand still) until the first touch of the ball: that touch and
-/// the ball's position and velocity just after it.
-fn first_touch_left_only(w: &mut World, cycles: u32) -> Option<((u32, PlayerId, &'static str), Vec2, Vec2)> {
+/// players stand still), at most `cycles`, until the first touch of the
+/// ball or a stop of play: that touch.
+fn run_left_only(w: &mut World, cycles: u32) -> Option<(u32, PlayerId, &'static str)> {
     let mut left = Team::new(L, &preset("elite").unwrap(), 1);
     let mut frame = Frame::empty();
     let mut touches = Touches::default();
@@ -41,14 +41,17 @@ fn first_touch_left_only(w: &mut World, cycles: u32) -> Option<((u32, PlayerId, 
             }
         }
         goalmine_engine::step(w, &commands, &mut touches);
-        if let Some(&t) = touches.0.first() {
-            return Some((t, w.ball.pos, w.ball.vel));
-        }
-        if w.play_mode != PlayMode::PlayOn {
+        if !touches.0.is_empty() || w.play_mode != PlayMode::PlayOn {
             break;
         }
     }
-    None
+    touches.0.first().copied()
+}
+
+/// [`run_left_only`]'s first touch, and the ball's position and velocity
+/// just after it.
+fn first_touch_left_only(w: &mut World, cycles: u32) -> Option<((u32, PlayerId, &'static str), Vec2, Vec2)> {
+    run_left_only(w, cycles).map(|t| (t, w.ball.pos, w.ball.vel))
 }
 
 #[test]
@@ -97,29 +100,12 @@ fn a_defender_tackling_at_its_byline_sends_the_ball_out_not_across_its_goal() {
     assert!(p.x > -pitch::HALF_LENGTH || p.y.abs() > w.profile.server.goal_half_width() + 3.0, "towards our goal: {p:?}");
 }
 
-/// Our field players' nearest distance to the ball after `cycles` steps in
-/// which only the left side's `elite` team acts, and its first touch if any.
+/// [`run_left_only`]'s first touch, and our field players' nearest
+/// distance to the ball when it stopped.
 fn closing_down(w: &mut World, cycles: u32) -> (Option<(u32, PlayerId, &'static str)>, f64) {
-    let mut left = Team::new(L, &preset("elite").unwrap(), 1);
-    let mut frame = Frame::empty();
-    let mut touches = Touches::default();
-    for _ in 0..cycles {
-        w.write_frame(&mut frame);
-        let mut commands = [ClientCommand::NONE; 22];
-        for (i, c) in commands.iter_mut().enumerate() {
-            let me = PlayerId::from_index(i);
-            if w.players[i].enabled && me.side == L {
-                let obs = Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
-                *c = left.act(&obs);
-            }
-        }
-        goalmine_engine::step(w, &commands, &mut touches);
-        if !touches.0.is_empty() || w.play_mode != PlayMode::PlayOn {
-            break;
-        }
-    }
+    let touch = run_left_only(w, cycles);
     let nearest = (1..11).map(|i| w.players[i].pos.dist(w.ball.pos)).fold(f64::MAX, f64::min);
-    (touches.0.first().copied(), nearest)
+    (touch, nearest)
 }
 
 /// An attacker holding the ball `ball`, 0.6 m goal-side of him; our left
