@@ -78,9 +78,10 @@ const RISKY_PRESS: f64 = 3.5;
 /// goal line and wider than 18 m has his nearest opponent a median 4.5-8.5 m
 /// away (ours 2.3-3.0 m when our quickest man went at him), 4-7 of them in
 /// the area; 16.5-22.5 m out, 3.6 m at |y| 18-24 and 6.2 m wider (ours 2.5
-/// and 3.1). 58 % of the real carriers who get the ball on a wing 6-22 m
-/// from the line dribble on to the byline beside the goal, where 40 % of
-/// the real shots come from (`goalmine compare`, the angle off the goal axis).
+/// and 3.1). 59 % of the real carriers who get the ball on a wing 6-22 m
+/// from the line take it on to the byline beside the goal (ours 14 %), where
+/// 40 % of the real shots come from (`scripts/wing_play.py`, `goalmine
+/// compare`'s angle off the goal axis).
 const CONTAIN_DEPTH: f64 = 22.0;
 /// |y| (m) beyond which a carrier near our goal line is contained: the
 /// half-width of the area (20.16 m) less 2 m (nearer the goal, real
