@@ -30,9 +30,17 @@ fn every_intent_gets_the_detector_s_fate_and_a_detected_shot_keeps_its_outcome()
         matched += 1;
     }
     assert!(matched >= 1, "some intents are detected shots");
-    // A shot caught by the other side's goalie is one of its goalie's catches.
+    // A shot caught by the other side's goalie ends in one of its goalie's catches. Several kicks
+    // may end in the same catch (a wide kick, then a mate's kick in the very step the goalie
+    // catches: both are caught, in the same frame), so the catches bound the frames, not the kicks.
     for side in 0..2 {
-        let caught = fates.iter().filter(|k| k.shooter.side.index() == side && matches!(k.fate, Fate::Ended { outcome: Outcome::Caught, .. })).count();
-        assert!(caught as u32 <= r.stats[1 - side].goalie_catches, "side {side}: {caught} caught");
+        let mut frames: Vec<u64> = fates
+            .iter()
+            .filter(|k| k.shooter.side.index() == side && matches!(k.fate, Fate::Ended { outcome: Outcome::Caught, .. }))
+            .map(|k| k.fate_frame)
+            .collect();
+        frames.sort_unstable();
+        frames.dedup();
+        assert!(frames.len() as u32 <= r.stats[1 - side].goalie_catches, "side {side}: caught in {} frames: {frames:?}", frames.len());
     }
 }
