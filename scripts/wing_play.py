@@ -29,10 +29,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from goalmine import logs
+from goalmine import _core, logs
 
-KICKABLE = 0.3 + 0.7 + 0.085
-PENALTY_X, PENALTY_HALF_WIDTH = 52.5 - 16.5, 20.16
+_SP, _PITCH = _core.server_params("v19"), dict(_core.pitch_geometry())
+#: The default player type's kickable distance, and the attacked penalty area (x beyond, |y| within).
+KICKABLE = float(_SP["player_size"]) + float(_SP["kickable_margin"]) + float(_SP["ball_size"])
+PENALTY_X = _PITCH["half_length"] - _PITCH["penalty_area_length"]
+PENALTY_HALF_WIDTH = _PITCH["penalty_area_width"] / 2.0
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real-logs"
 
 
