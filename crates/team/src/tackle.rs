@@ -4,8 +4,8 @@
 //! A tackle reaches farther than a kick (`tackle_dist` ahead of the body,
 //! `tackle_width` to the side) but may fail, and it freezes the tackler for
 //! `tackle_cycles` whatever happens. A defender therefore tackles only when
-//! the ball is not kickable for it, an opponent is about to play it, and the
-//! chance of success is high.
+//! the ball is not kickable for it, an opponent is about to play it (controls
+//! it, or, near our goal, gets to it first), and the chance of success is high.
 //!
 //! Like helios-base's basic tackle, a defender without a card fouls on purpose
 //! (`(tackle DIR on)`) outside its own penalty area, here only where a fair
@@ -30,6 +30,16 @@ use crate::team::Team;
 use goalmine_core::{math, normalize_angle, pitch, state, BodyCommand, PlayerId, ServerParams, Vec2};
 use goalmine_engine::Observation;
 use std::f64::consts::PI;
+
+/// How far (m) around our penalty area a defender tackles a ball the
+/// opponents are about to get, before any of them controls it, as
+/// helios-base's defenders do in their danger area: a cross or a loose ball
+/// an attacker is running onto is put out of play or to a mate rather than
+/// left to him. Real defenders so make 9.8 tackles a match within 16.5 m of
+/// their goal line, 2.7 of them sending the ball over it for a corner; the
+/// engine's, tackling only a controlled ball, made 4.1 and 0.55, now 8.8 and
+/// 1.7 (strong against elite, `scripts/corner_origins.py`).
+const DANGER_AREA_MARGIN: f64 = 2.0;
 
 /// Least success probability at which a defender tackles an opponent who
 /// controls the ball.
@@ -69,8 +79,10 @@ impl Team {
         if s.mate_kickable[k] || s.mate_kickable.iter().enumerate().any(|(j, &b)| b && j != k && !self.barred(j)) {
             return None;
         }
-        // An opponent controls the ball, or gets to it before any of us.
-        let contested = s.opp_can_kick;
+        // An opponent controls the ball, or, in and around our area, gets to
+        // it no later than any of us and before our goalie.
+        let danger = pitch::in_penalty_area(s.ball, -1.0, DANGER_AREA_MARGIN) && s.opp_t <= s.our_t && s.opp_t < s.goalie_t;
+        let contested = s.opp_can_kick || danger;
         if !contested {
             return None;
         }

@@ -72,7 +72,9 @@ fn mid_against_mid_looks_like_soccer() {
     assert!((10.0..=25.0).contains(&shots), "mean shots per match {shots}");
     assert!((3.0..=8.0).contains(&(catches / n)), "mean goalie catches per match {}", catches / n);
     assert!(tackles >= 15.0, "mean tackles per match {tackles}");
-    assert!(kick_ins > 0.0 && corners > 0.0 && goal_kicks > 0.0, "restarts happen");
+    assert!(kick_ins > 0.0 && goal_kicks > 0.0, "restarts happen");
+    // Real corners (3.1 a match in the shared logs) follow defenders' tackles near their goal line.
+    assert!(corners / n >= 1.0, "mean corners per match {}", corners / n);
     for (r, stuck) in &played {
         assert!(stuck.longest_ball_run < 300, "match {}: the ball sat still for {} play_on cycles", r.spec.index, stuck.longest_ball_run);
         for (i, d) in stuck.farthest.iter().enumerate() {

@@ -140,3 +140,34 @@ fn a_winger_beside_our_area_is_let_run_and_a_carrier_in_front_of_it_is_closed_do
     let (touch, nearest) = closing_down(&mut central, 12);
     assert!(touch.is_some() || nearest < 1.5, "nobody closed down a carrier in front of the area: {nearest:.2} m, {touch:?}");
 }
+
+/// A ball rolling across our area 6 m out, 1.6 m ahead of our centre back
+/// (in his tackle reach, out of his kickable area), and an attacker either
+/// on its course or far away.
+fn loose_ball_scene(attacker: Vec2) -> World {
+    let players = [
+        (pid(L, 1), Vec2::new(-51.5, 2.0), 0.0),
+        (pid(L, 3), Vec2::new(-48.1, -6.0), 0.0),
+        (pid(R, 9), attacker, 180.0),
+    ];
+    let mut w = world_with(quiet(Profile::v19()), &players);
+    goalmine_engine::trainer::place_ball(&mut w, Vec2::new(-46.5, -6.0), Vec2::new(0.0, 0.5));
+    w
+}
+
+#[test]
+fn in_our_area_a_loose_ball_an_attacker_gets_first_is_tackled_away() {
+    // The attacker 1.5 m up the ball's course gets to it before our centre
+    // back can kick it: he tackles it at once (real defenders make 9.8
+    // tackles a match within 16.5 m of their goal line, most of crosses and
+    // loose balls, where most real corners come from).
+    let back = pid(L, 3);
+    let mut w = loose_ball_scene(Vec2::new(-46.5, -4.5));
+    let touch = run_left_only(&mut w, 3).expect("a touch of the loose ball");
+    assert_eq!((touch.0, touch.1, touch.2), (0, back, "tackle"), "the centre back tackles the ball at once");
+    // With nobody near it he waits for it and kicks it: a tackle, which
+    // freezes him and may fail, is for a ball an opponent would get.
+    let mut w = loose_ball_scene(Vec2::new(-30.0, 0.0));
+    let touch = run_left_only(&mut w, 12).expect("a touch of the loose ball");
+    assert_eq!((touch.1, touch.2), (back, "kick"), "the centre back plays an uncontested ball with a kick: {touch:?}");
+}
