@@ -1,19 +1,23 @@
-"""The defence's shape in front of its goal, real against engine: the back line, the zone in front of the area, and how goals are set up.
+"""The defence's shape in front of its goal, real against engine: the back line, the central zone before the goal, how goals are set up.
 
-Real helios-base and Cyrus2D defences hold a flat back line a few metres goal-side of the ball, so the zone in
-front of their area is seldom entered and few goals come from a ball played behind the line. Per side of the
+Real helios-base and Cyrus2D defences hold a flat back line a few metres goal-side of the ball, so the central zone
+before their goal is seldom entered and few goals come from a ball played behind the line. Per side of the
 comparison, from the game logs' frames in play_on (a player "has" the ball within the default type's kickable
 distance; depths are metres from the defended goal line, along the pitch's length):
 
-1. the back line while an opponent has the ball 15-50 m from the defended goal line: the median depth of the
-   defending side's four deepest field players, less the ball's (negative: goal-side of it), and the spread
-   from the deepest to the fourth, by the ball's depth;
-2. entries into the zone in front of the area (depth 10.5-27.5 m, |y| < 14 m: a carrier there whose side did
-   not have it there the frame before), per match, by how the ball got there: a pass or a dribble from deeper
-   in midfield (depth > 27.5 m) or from a wing, or won back from the defenders;
+1. the back line while an opponent has the ball 15-50 m from the defended goal line: per frame the mean depth
+   of the defending side's four deepest field players less the ball's (negative: goal-side of it), and the
+   spread from the deepest to the fourth; medians over the frames, by the ball's depth;
+2. entries into the central zone before the goal (depth 10.5-27.5 m, the area's front 6 m and the 11 m in
+   front of it, |y| < 14 m: a carrier there whose side did not have it there at the previous carrier frame),
+   per match, by how the ball got there: a pass or a dribble from deeper (depth > 27.5 m), from a wing or from
+   nearer the goal (depth < 10.5 m), won back from the defenders, or the first touch after a stop of play;
 3. goals by how the scorer got the ball: a mate's pass received in front of the defence, or behind its
    second-deepest field player (a ball played in behind the line), or won off a defender; "last touch by the
-   defence" when a defender or the goalie touched the ball last.
+   defence" when a defender or the goalie touched the ball last (a body deflection off a defender counts as won
+   off him);
+4. the goalie's catches by the touch before: an opponent's shot, cross or pass (by the kick's distance to the
+   goal) or tackle, or a mate's touch.
 
     python scripts/defence_shape.py [REAL_LOG_DIR ...] --engine-logs DIR [--max-logs 20]
 
@@ -36,7 +40,7 @@ from goalmine import logs
 from wing_play import _PITCH, PENALTY_X, SHARED, owners
 
 HALF_LENGTH = _PITCH["half_length"]
-#: The zone in front of the area: depth from the goal line (m) and half-width.
+#: The central zone before the goal: depth from the goal line (m) and half-width.
 ZONE_DEPTH = (HALF_LENGTH - PENALTY_X - 6.0, HALF_LENGTH - PENALTY_X + 11.0)
 ZONE_HALF_WIDTH = 14.0
 
@@ -62,7 +66,7 @@ def back_line(paths: list[str]) -> pd.DataFrame:
             line = _depths(fr, i, defender, sign)[:4]
             rows.append((ball, line.mean() - ball, line[-1] - line[0]))
     d = pd.DataFrame(rows, columns=["ball", "line_minus_ball", "spread"])
-    d["ball_depth"] = pd.cut(d["ball"], [15, 25, 35, 50])
+    d["ball_depth"] = pd.cut(d["ball"], [15, 25, 35, 50], include_lowest=True)
     return d.groupby("ball_depth", observed=True).agg(
         frames=("ball", "size"), line_minus_ball=("line_minus_ball", "median"), spread=("spread", "median")).round(1)
 
@@ -87,12 +91,12 @@ def zone_entries(paths: list[str]) -> tuple[float, collections.Counter]:
             inside = ZONE_DEPTH[0] <= depth <= ZONE_DEPTH[1] and abs(y) < ZONE_HALF_WIDTH
             if inside and was_in != carrier[0]:
                 if not last:
-                    origin = "from a restart or a loose ball"
+                    origin = "first touch after a stop"
                 elif last[0] != carrier[0]:
                     origin = "won back"
                 else:
                     how = "dribble" if last == carrier else "pass"
-                    where = "a wing" if abs(last_y) >= ZONE_HALF_WIDTH else "deeper" if last_depth > ZONE_DEPTH[1] else "the area"
+                    where = "a wing" if abs(last_y) >= ZONE_HALF_WIDTH else "deeper" if last_depth > ZONE_DEPTH[1] else "nearer the goal"
                     origin = f"{how} from {where}"
                 origins[origin] += 1
             was_in = carrier[0] if inside else ""
@@ -106,7 +110,8 @@ def goal_build_up(paths: list[str]) -> collections.Counter:
         fr = logs.read(path, lenient=True).frames.reset_index(drop=True)
         mode = fr["play_mode"].astype(str).to_numpy()
         touches = _touches(fr)
-        for i in np.flatnonzero((mode[1:] != mode[:-1]) & np.char.startswith(mode[1:].astype(str), "goal_")) + 1:
+        # Into goal_l / goal_r (not goal_kick_*): a goal.
+        for i in np.flatnonzero((mode[1:] != mode[:-1]) & np.isin(mode[1:], ("goal_l", "goal_r"))) + 1:
             scorer = mode[i][-1]
             before = [t for t in touches if t["i"] <= i]
             if not before:
@@ -164,7 +169,7 @@ def main() -> None:
         print(back_line(paths).to_string())
         per_match, origins = zone_entries(paths)
         total = max(sum(origins.values()), 1)
-        print(f"entries into the zone in front of the area: {per_match:.1f} a match; "
+        print(f"entries into the central zone before the goal: {per_match:.1f} a match; "
               + ", ".join(f"{k} {v / max(len(paths), 1):.1f} ({v / total:.0%})" for k, v in origins.most_common()))
         goals = goal_build_up(paths)
         n = max(sum(goals.values()), 1)

@@ -1,5 +1,6 @@
-//! Tackling: winning the ball off an opponent who controls it, by the
-//! server's tackle rule (rcss-physics.md 6.2).
+//! Tackling: winning the ball off an opponent who controls it, or, near our
+//! goal, one an opponent gets to first, by the server's tackle rule
+//! (rcss-physics.md 6.2).
 //!
 //! A tackle reaches farther than a kick (`tackle_dist` ahead of the body,
 //! `tackle_width` to the side) but may fail, and it freezes the tackler for
@@ -35,18 +36,20 @@ use std::f64::consts::PI;
 /// opponents are about to get, before any of them controls it, as
 /// helios-base's defenders do in their danger area: a cross or a loose ball
 /// an attacker is running onto is put out of play or to a mate rather than
-/// left to him. Real defenders so make 9.8 tackles a match within 16.5 m of
-/// their goal line, 2.7 of them sending the ball over it for a corner; the
-/// engine's, tackling only a controlled ball, made 4.1 and 0.55, now 8.8 and
-/// 1.7 (strong against elite, `scripts/corner_origins.py`).
+/// left to him. Real defenders make 9.8 tackles a match within 16.5 m of
+/// their goal line (of controlled and loose balls), 2.7 of them sending the
+/// ball over it for a corner (16 of the 28 real corners are tackled
+/// crosses); the engine's, tackling only a controlled ball, made 4.1 and
+/// 0.55, now 8.8 and 1.7 (strong against elite, `scripts/corner_origins.py`).
 const DANGER_AREA_MARGIN: f64 = 2.0;
 
-/// Least success probability at which a defender tackles an opponent who
-/// controls the ball.
+/// Least success probability at which a defender tackles (an opponent who
+/// controls the ball, or a loose ball one gets to first near our goal).
 const MIN_SUCCESS: f64 = 0.8;
 
-/// Least success probability when the opponent is in a shooting position:
-/// a failed tackle costs less than a shot.
+/// Least success probability when the ball is in shooting range of our
+/// goal: a failed tackle costs less than the shot, or the cross met, that
+/// it may prevent.
 const MIN_SUCCESS_NEAR_GOAL: f64 = 0.5;
 
 /// The server's chance that a tackle succeeds, with the ball at `rel` in the
@@ -80,7 +83,8 @@ impl Team {
             return None;
         }
         // An opponent controls the ball, or, in and around our area, gets to
-        // it no later than any of us and before our goalie.
+        // it no later than any of our field players and before our goalie
+        // (the reach cycles of the team's view, as the chase uses).
         let danger = pitch::in_penalty_area(s.ball, -1.0, DANGER_AREA_MARGIN) && s.opp_t <= s.our_t && s.opp_t < s.goalie_t;
         let contested = s.opp_can_kick || danger;
         if !contested {

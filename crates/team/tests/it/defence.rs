@@ -1,7 +1,7 @@
 //! Defending near our own goal line: where a tackle sends the ball.
 
 use crate::support::*;
-use goalmine_core::{pitch, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
+use goalmine_core::{pitch, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{Event, EventSink, Observation, World};
 use goalmine_team::{preset, Team};
 
@@ -141,33 +141,58 @@ fn a_winger_beside_our_area_is_let_run_and_a_carrier_in_front_of_it_is_closed_do
     assert!(touch.is_some() || nearest < 1.5, "nobody closed down a carrier in front of the area: {nearest:.2} m, {touch:?}");
 }
 
-/// A ball rolling across our area 6 m out, 1.6 m ahead of our centre back
-/// (in his tackle reach, out of his kickable area), and an attacker either
-/// on its course or far away.
-fn loose_ball_scene(attacker: Vec2) -> World {
+/// A ball rolling across the pitch 1.6 m ahead of our centre back (in his
+/// tackle reach, out of his kickable area), 6 m from our goal line shifted
+/// `upfield` m, and an attacker at `attacker` (shifted too).
+fn loose_ball_scene(upfield: f64, attacker: Vec2) -> World {
+    let at = |p: Vec2| p + Vec2::new(upfield, 0.0);
     let players = [
         (pid(L, 1), Vec2::new(-51.5, 2.0), 0.0),
-        (pid(L, 3), Vec2::new(-48.1, -6.0), 0.0),
-        (pid(R, 9), attacker, 180.0),
+        (pid(L, 3), at(Vec2::new(-48.1, -6.0)), 0.0),
+        (pid(R, 9), at(attacker), 180.0),
     ];
     let mut w = world_with(quiet(Profile::v19()), &players);
-    goalmine_engine::trainer::place_ball(&mut w, Vec2::new(-46.5, -6.0), Vec2::new(0.0, 0.5));
+    goalmine_engine::trainer::place_ball(&mut w, at(Vec2::new(-46.5, -6.0)), Vec2::new(0.0, 0.5));
     w
+}
+
+/// The body command the left side's `elite` team gives `who` in the first cycle.
+fn first_command(w: &mut World, who: PlayerId) -> Option<BodyCommand> {
+    let mut left = Team::new(L, &preset("elite").unwrap(), 1);
+    let mut frame = Frame::empty();
+    w.write_frame(&mut frame);
+    let mut mine = None;
+    for i in 0..22 {
+        let me = PlayerId::from_index(i);
+        if w.players[i].enabled && me.side == L {
+            let obs = Observation { frame: &frame, me, profile: &w.profile, player_types: &w.player_types };
+            let c = left.act(&obs);
+            if me == who {
+                mine = c.body;
+            }
+        }
+    }
+    mine
 }
 
 #[test]
 fn in_our_area_a_loose_ball_an_attacker_gets_first_is_tackled_away() {
     // The attacker 1.5 m up the ball's course gets to it before our centre
     // back can kick it: he tackles it at once (real defenders make 9.8
-    // tackles a match within 16.5 m of their goal line, most of crosses and
-    // loose balls, where most real corners come from).
+    // tackles a match within 16.5 m of their goal line, and 27 of the 28
+    // real corners follow one). The command is checked, not its outcome:
+    // the tackle succeeds with the server's probability (~0.74 here).
     let back = pid(L, 3);
-    let mut w = loose_ball_scene(Vec2::new(-46.5, -4.5));
-    let touch = run_left_only(&mut w, 3).expect("a touch of the loose ball");
-    assert_eq!((touch.0, touch.1, touch.2), (0, back, "tackle"), "the centre back tackles the ball at once");
-    // With nobody near it he waits for it and kicks it: a tackle, which
-    // freezes him and may fail, is for a ball an opponent would get.
-    let mut w = loose_ball_scene(Vec2::new(-30.0, 0.0));
+    let attacker = Vec2::new(-46.5, -4.5);
+    let cmd = first_command(&mut loose_ball_scene(0.0, attacker), back);
+    assert!(matches!(cmd, Some(BodyCommand::Tackle { foul: false, .. })), "the centre back tackles the loose ball: {cmd:?}");
+    // The same race 25 m upfield, out of our area: no tackle of a ball
+    // nobody controls (a tackle freezes the tackler and may fail).
+    let cmd = first_command(&mut loose_ball_scene(25.0, attacker), back);
+    assert!(!matches!(cmd, Some(BodyCommand::Tackle { .. })), "a tackle of a loose ball away from our area: {cmd:?}");
+    // With nobody near it he waits for it and kicks it.
+    let mut w = loose_ball_scene(0.0, Vec2::new(-30.0, 0.0));
+    assert!(!matches!(first_command(&mut w, back), Some(BodyCommand::Tackle { .. })), "a tackle of an uncontested ball");
     let touch = run_left_only(&mut w, 12).expect("a touch of the loose ball");
     assert_eq!((touch.1, touch.2), (back, "kick"), "the centre back plays an uncontested ball with a kick: {touch:?}");
 }
