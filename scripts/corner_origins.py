@@ -26,11 +26,20 @@ from pathlib import Path
 
 import numpy as np
 
-from goalmine import logs
+from goalmine import _core, logs
+from wing_play import WING_Y
 
-HALF_LENGTH, GOAL_HALF_WIDTH, BOX_X, BOX_Y = 52.5, 7.01, 36.0, 20.16
+_SP, _PITCH = _core.server_params("v19"), dict(_core.pitch_geometry())
+HALF_LENGTH = _PITCH["half_length"]
+GOAL_HALF_WIDTH = float(_SP["goal_width"]) / 2.0
+#: The penalty area: |x| beyond BOX_X, |y| within BOX_Y.
+BOX_X = HALF_LENGTH - _PITCH["penalty_area_length"]
+BOX_Y = _PITCH["penalty_area_width"] / 2.0
+DECAY = float(_SP["ball_decay"])
+#: How near the ball (m) a player whose kick, tackle or catch counter rose must have been for the touch to be
+#: his: generous bounds over the heterogeneous types (kickable 1.0-1.4 m, tackle_dist 2.0 m ahead, the
+#: goalie's catch reach with its stretch ~2.3 m), plus 0.3 m at the check below.
 KICKABLE, TACKLE_REACH, CATCH_REACH = 1.4, 2.1, 2.3
-DECAY = 0.94
 
 
 def _files(args: list[str]) -> list[Path]:
@@ -99,7 +108,7 @@ def _aim(t: dict, goal_x: float) -> str:
         travel = math.hypot(vx, vy) / (1 - DECAY)
         if abs(y_at) < GOAL_HALF_WIDTH + 2.0 and travel >= math.hypot(goal_x - t["bx"], y_at - t["by"]) * 0.9:
             return "shot"
-    if abs(t["by"]) > 14.0 and abs(t["bx"]) > HALF_LENGTH - 30:
+    if abs(t["by"]) > WING_Y and abs(t["bx"]) > HALF_LENGTH - 30:
         end = (t["bx"] + vx / (1 - DECAY), t["by"] + vy / (1 - DECAY))
         if abs(end[1]) < BOX_Y + 2 and math.copysign(1, goal_x) * end[0] > BOX_X - 4:
             return "cross"

@@ -37,12 +37,12 @@ import pandas as pd
 
 from corner_origins import _aim, _touches
 from goalmine import logs
-from wing_play import _PITCH, PENALTY_X, SHARED, owners
+from wing_play import _PITCH, PENALTY_X, SHARED, WING_Y, owners
 
 HALF_LENGTH = _PITCH["half_length"]
 #: The central zone before the goal: depth from the goal line (m) and half-width.
 ZONE_DEPTH = (HALF_LENGTH - PENALTY_X - 6.0, HALF_LENGTH - PENALTY_X + 11.0)
-ZONE_HALF_WIDTH = 14.0
+ZONE_HALF_WIDTH = WING_Y
 
 
 def _depths(fr: pd.DataFrame, i: int, side: str, sign: float) -> np.ndarray:

@@ -37,6 +37,8 @@ KICKABLE = float(_SP["player_size"]) + float(_SP["kickable_margin"]) + float(_SP
 PENALTY_X = _PITCH["half_length"] - _PITCH["penalty_area_length"]
 PENALTY_HALF_WIDTH = _PITCH["penalty_area_width"] / 2.0
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real-logs"
+#: |y| (m) beyond which the ball is on a wing (the team's own `field::WING_Y`).
+WING_Y = 14.0
 
 
 def owners(fr: pd.DataFrame) -> np.ndarray:
@@ -67,7 +69,7 @@ def wing_possessions(paths: list[str]) -> dict[str, float]:
         while i < len(fr):
             carrier = who[i]
             sign = 1.0 if carrier[:1] == "l" else -1.0
-            if not carrier or not on[i] or not (30 <= bx[i] * sign <= 46 and abs(by[i]) > 14):
+            if not carrier or not on[i] or not (30 <= bx[i] * sign <= 46 and abs(by[i]) > WING_Y):
                 i += 1
                 continue
             n += 1
