@@ -204,9 +204,11 @@ pub fn fixtures(per_source: usize) -> Fixtures {
     } else {
         eprintln!("SKIPPED: the real rcssserver-19 log is not in shared/data; engine scenes only");
     }
-    // A short engine match of the v11 era (the paper's physics), 2 x 300 cycles.
+    // A short engine match of the v11 era (the paper's physics), 2 x 600 cycles:
+    // long enough for `per_source` scenes near a goal on its own, so the
+    // fixtures are several hundred also on a machine without the real log.
     let mut profile = Profile::v11();
-    profile.server.half_time = 30;
+    profile.server.half_time = 60;
     let config = MatchConfig::new(profile.clone(), 11);
     let strong = goalmine_team::preset("strong").expect("preset strong");
     let weak = goalmine_team::preset("weak").expect("preset weak");
