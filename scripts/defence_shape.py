@@ -27,17 +27,14 @@ Defaults: the shared real logs (rcssserver-19 and cyrus-vs-helios). Engine logs 
 
 from __future__ import annotations
 
-import argparse
 import collections
-import glob
-import os
 
 import numpy as np
 import pandas as pd
 
 from corner_origins import _aim, _touches
 from goalmine import logs
-from wing_play import _PITCH, PENALTY_X, SHARED, WING_Y, owners
+from wing_play import _PITCH, PENALTY_X, WING_Y, log_sets, owners
 
 HALF_LENGTH = _PITCH["half_length"]
 #: The central zone before the goal: depth from the goal line (m) and half-width.
@@ -156,14 +153,7 @@ def catch_origins(paths: list[str]) -> collections.Counter:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("real", nargs="*", default=[str(SHARED / "rcssserver-19"), str(SHARED / "cyrus-vs-helios")])
-    ap.add_argument("--engine-logs", required=True)
-    ap.add_argument("--max-logs", type=int, default=20, help="engine logs read (sorted by name)")
-    a = ap.parse_args()
-    real = sorted(p for d in a.real for p in glob.glob(os.path.join(d, "*.rcg*")))
-    engine = sorted(glob.glob(os.path.join(a.engine_logs, "*.rcg*")))[: a.max_logs]
-    for name, paths in (("real", real), ("engine", engine)):
+    for name, paths in log_sets(__doc__.split("\n")[0]):
         print(f"== {name} ({len(paths)} logs)")
         print("back line (median m, four deepest field players) by the ball's depth:")
         print(back_line(paths).to_string())

@@ -117,15 +117,21 @@ def pressure(paths: list[str]) -> pd.DataFrame:
         frames=("nearest", "size"), nearest=("nearest", "median"), in_area=("in_area", "median")).round(2)
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def log_sets(description: str) -> list[tuple[str, list[str]]]:
+    """The command line of the real-against-engine scripts (`REAL_LOG_DIR... --engine-logs DIR [--max-logs N]`):
+    the real game logs and the first engine ones, as ("real", paths) and ("engine", paths)."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("real", nargs="*", default=[str(SHARED / "rcssserver-19"), str(SHARED / "cyrus-vs-helios")])
     ap.add_argument("--engine-logs", required=True)
     ap.add_argument("--max-logs", type=int, default=20, help="engine logs read (sorted by name)")
     a = ap.parse_args()
     real = sorted(p for d in a.real for p in glob.glob(os.path.join(d, "*.rcg*")))
     engine = sorted(glob.glob(os.path.join(a.engine_logs, "*.rcg*")))[: a.max_logs]
-    for name, paths in (("real", real), ("engine", engine)):
+    return [("real", real), ("engine", engine)]
+
+
+def main() -> None:
+    for name, paths in log_sets(__doc__.split("\n")[0]):
         w = wing_possessions(paths)
         print(f"{name} ({len(paths)} logs): {w['per_match']:.1f} wing possessions a match; the ball reaches the "
               f"byline in {w['reach_byline']:.0%}, the carrier takes it there in {w['by_dribble']:.0%}; "
