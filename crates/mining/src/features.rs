@@ -211,8 +211,13 @@ fn view_angle(s: &Scene) -> f64 {
 }
 
 fn goal_opening_angle(s: &Scene) -> f64 {
-    let (a, b) = s.posts();
-    angle_between(a - s.ball, b - s.ball)
+    opening_angle_deg(s.ball, s.posts())
+}
+
+/// The angle (degrees) between the goal's `posts` as seen from `ball`: the
+/// `goal_opening_angle` variable, also for play (the naive shooter's limit).
+pub fn opening_angle_deg(ball: Vec2, posts: (Vec2, Vec2)) -> f64 {
+    angle_between(posts.0 - ball, posts.1 - ball)
 }
 
 fn kick_speed(s: &Scene) -> f64 {

@@ -31,7 +31,7 @@ pub use context::{normal_cdf, SigmaModel, ShotContext};
 pub use detector::{DetectorOptions, Detections, ShotDetector, DEFAULT_MARGIN, DEFAULT_MIN_GOAL_LINE_SPEED};
 pub use extract::{extract_log, extract_logs, match_id, rcl_beside, ExtractOptions, LogShots, RclCheck};
 pub use features::{
-    kok_variables, p_between_posts, shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
+    kok_variables, opening_angle_deg, p_between_posts, shot_features, shot_features_for_kicks, shot_features_into, Feature, Features, FEATURES, FEATURE_NAMES, N_FEATURES, N_PAPER_FEATURES,
     PAPER_FEATURE_NAMES,
 };
 pub use record::{Fate, KickFate, Outcome, ShotRecord, Touch, TouchKind};

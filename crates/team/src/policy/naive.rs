@@ -3,7 +3,8 @@
 //! at the corner farther from the goalie.
 
 use super::{goal_in_range, post_inset, ShootPolicy, ShotPlan};
-use goalmine_core::{normalize_angle, PlayerId, Vec2};
+use goalmine_core::{PlayerId, Vec2};
+use goalmine_mining::opening_angle_deg;
 use goalmine_engine::Observation;
 
 /// The narrowest goal mouth (degrees between the posts, seen from the ball)
@@ -36,7 +37,7 @@ impl ShootPolicy for NaivePolicy {
         let frame = obs.frame;
         let sp = &obs.profile.server;
         let hw = sp.goal_half_width();
-        if opening_deg(ball, goal, hw) < MIN_OPENING_DEG {
+        if opening_angle_deg(ball, (Vec2::new(goal.x, -hw), Vec2::new(goal.x, hw))) < MIN_OPENING_DEG {
             return None;
         }
         let y = hw - post_inset(hw, distance);
@@ -46,11 +47,4 @@ impl ShootPolicy for NaivePolicy {
         let target = if reference.dist(left) >= reference.dist(right) { left } else { right };
         Some(ShotPlan { target, speed: sp.ball_speed_max })
     }
-}
-
-/// The angle (degrees) between the posts of the goal at `goal` (half width
-/// `hw`) as seen from `ball`.
-fn opening_deg(ball: Vec2, goal: Vec2, hw: f64) -> f64 {
-    let (a, b) = (Vec2::new(goal.x, hw) - ball, Vec2::new(goal.x, -hw) - ball);
-    normalize_angle(a.angle() - b.angle()).abs().to_degrees()
 }
