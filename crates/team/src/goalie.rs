@@ -135,11 +135,20 @@ impl Team {
         // sets, at rest and facing the ball, as real goalies are at the kick
         // (the real logs: 88 % of the goalies slower than 0.2 m/cycle at a
         // shot): a goalie on the run turns slowly and drifts past a shot.
-        // A dribbler's push ahead it still contests as our quickest: kept
-        // from those too, the engine's goalie conceded more (7.3 against 6.3
-        // goals a match, `goalmine compare` strong/elite, 40 matches, seed 101).
         let set = self.sit.opp_can_kick && self.sit.goalie_t > 1 && self.sit.seen_ball.dist(OWN_GOAL) < SET_RANGE;
-        if shot || (!set && self.sit.goalie_t <= self.sit.our_t) || loose {
+        // Nor does it run for a ball an attacker gets to first, even by one
+        // cycle (a dribbler's push ahead, a through ball): it would arrive
+        // beside him as he shoots, the ball passing it out of its catch
+        // angles. It takes its guard point for where he will have the ball,
+        // and comes out when its reach beats his. On the 160 strong/elite
+        // matches of `goalmine compare` (seeds 101-404) the goalie that still
+        // ran for those stood within 3 m of the ball at 73 of the 279 shots
+        // it could reach 1-3 cycles early, and 69 of them scored (the real
+        // logs have no such shot); braking where it stood instead (session
+        // 10) or yielding only to an attacker two cycles sooner conceded
+        // more.
+        let beaten = self.sit.goalie_t > 1 && self.sit.opp_t < self.sit.goalie_t;
+        if shot || (!set && !beaten && self.sit.goalie_t <= self.sit.our_t) || loose {
             // A shot is met inside the area (the meeting point is), wherever the ball is now.
             let radius = if may_catch || (shot && !self.mem.back_pass_risk) { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
             if let Some(meet) = self.goalie_meeting_point(k, radius, shot) {

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0xafa6_b14c_b202_75f5, 0x6e50_6aa2_a673_724e, 0xb8ea_715f_aa6c_18dd);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0xf76f_d5cb_77a3_146b, 0x15cb_9d5e_a293_bc95, 0x20a1_3823_5db8_4cbb);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {

@@ -2,8 +2,8 @@
 //! never catches a back pass.
 
 use crate::support::*;
-use goalmine_core::{BodyCommand, ClientCommand, Frame, PlayMode, Profile, Side, Vec2};
-use goalmine_engine::{step, trainer, Observation};
+use goalmine_core::{BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
+use goalmine_engine::{step, trainer, Observation, World};
 use goalmine_team::{preset, Team};
 
 #[test]
@@ -189,4 +189,59 @@ fn after_a_catch_the_goalie_restarts_play_to_a_mate() {
     // themselves, and the goalie passes rather than hoofs it into touch.
     let reached = (1..=12).filter(|&seed| goalie_restart_reaches_a_mate(seed)).count();
     assert!(reached >= 10, "{reached} of 12 restarts reached a mate");
+}
+
+/// One cycle: our team acts, the attacker `att` runs at the ball at full
+/// power (a dribbler chasing his own push); quiet physics.
+fn chase_cycle(w: &mut World, frame: &mut Frame, team: &mut Team, att: PlayerId, tally: &mut Tally) {
+    w.write_frame(frame);
+    let mut cmds = [ClientCommand::NONE; 22];
+    for (i, c) in cmds.iter_mut().enumerate() {
+        let me = PlayerId::from_index(i);
+        if w.players[i].enabled && me.side == team.side() {
+            *c = team.act(&Observation { frame, me, profile: &w.profile, player_types: &w.player_types });
+        }
+    }
+    let a = w.player(att);
+    let to = w.ball.pos - a.pos;
+    let dir = (goalmine_core::math::atan2(to.y, to.x) - a.body).to_degrees();
+    let dir = (dir + 540.0) % 360.0 - 180.0;
+    cmds[att.index()] = ClientCommand::body(BodyCommand::Dash { power: 100.0, dir });
+    step(w, &cmds, tally);
+}
+
+#[test]
+fn goalie_comes_out_for_a_pushed_ball_only_when_it_beats_the_dribbler_to_it() {
+    // A dribbler 12 m out has pushed the ball 1.5 m ahead of him towards our
+    // goal (0.7 m/cycle; it would roll to the goalie). Running at full speed
+    // behind it he has it again in about two cycles; the goalie, 11 m away,
+    // could meet it in about six. A goalie that runs out then arrives beside
+    // him as he shoots, the ball passing it out of its catch angles (the
+    // engine's shots with the goalie within 3 m of the ball scored 95 %,
+    // the real logs have none): it keeps its guard point instead. With the
+    // dribbler 8 m behind his push, the goalie gets there first and comes out.
+    // (Quiet physics: the goalie that ran out stood 3.04 m off its line after
+    // four cycles, the one that keeps its guard point 2.40 m.)
+    let keeper = pid(Side::Left, 1);
+    let attacker = pid(Side::Right, 9);
+    for (gap, beaten) in [(1.5, true), (8.0, false)] {
+        let ball = Vec2::new(-40.3, 0.0);
+        let start = ball + Vec2::new(gap, 0.0);
+        let mut w = world_with(quiet(Profile::v19()), &[(keeper, Vec2::new(-51.2, 0.0), 0.0), (attacker, start, 180.0)]);
+        trainer::place_player(&mut w, attacker, start, Vec2::new(-0.6, 0.0), 180.0);
+        trainer::place_ball(&mut w, ball, Vec2::new(-0.7, 0.0));
+        let mut team = Team::new(Side::Left, &preset("elite").unwrap(), 5);
+        let mut frame = Frame::empty();
+        let mut tally = Tally::default();
+        let mut deepest = f64::MIN;
+        for _ in 0..4 {
+            chase_cycle(&mut w, &mut frame, &mut team, attacker, &mut tally);
+            deepest = deepest.max(w.player(keeper).pos.x + 52.5);
+        }
+        if beaten {
+            assert!(deepest < 2.7, "it ran out at a ball the dribbler gets first: {deepest:.2} m off its line");
+        } else {
+            assert!(deepest > 3.0 || tally.catches[0] > 0, "it did not come out for a ball it gets first: {deepest:.2} m off its line");
+        }
+    }
 }
