@@ -225,10 +225,11 @@ impl Team {
     }
 
     /// The mate who goes for the ball: the fastest field player, unless it
-    /// may not touch the ball or the goalie gets there first in its area.
+    /// may not touch the ball or the goalie gets there first in its area
+    /// and goes (not against an attacker who is there before it).
     pub(crate) fn chaser(&self) -> Option<usize> {
         let s = &self.sit;
-        if s.goalie_t < s.our_t && !self.mem.back_pass_risk {
+        if s.goalie_t < s.our_t && !self.mem.back_pass_risk && !s.goalie_beaten() {
             return None;
         }
         match s.our_fastest {

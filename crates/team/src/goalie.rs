@@ -137,18 +137,19 @@ impl Team {
         // shot): a goalie on the run turns slowly and drifts past a shot.
         let set = self.sit.opp_can_kick && self.sit.goalie_t > 1 && self.sit.seen_ball.dist(OWN_GOAL) < SET_RANGE;
         // Nor does it run for a ball an attacker gets to first, even by one
-        // cycle (a dribbler's push ahead, a through ball): it would arrive
-        // beside him as he shoots, the ball passing it out of its catch
-        // angles. It takes its guard point for where he will have the ball,
-        // and comes out when its reach beats his. On the 160 strong/elite
-        // matches of `goalmine compare` (seeds 101-404) the goalie that still
-        // ran for those stood within 3 m of the ball at 73 of the 279 shots
-        // it could reach 1-3 cycles early, and 69 of them scored (the real
-        // logs have no such shot); braking where it stood instead (session
-        // 10) or yielding only to an attacker two cycles sooner conceded
-        // more.
-        let beaten = self.sit.goalie_t > 1 && self.sit.opp_t < self.sit.goalie_t;
-        if shot || (!set && !beaten && self.sit.goalie_t <= self.sit.our_t) || loose {
+        // cycle (a dribbler's push ahead, a through ball; `goalie_beaten`):
+        // it would arrive beside him as he shoots, the ball passing it out
+        // of its catch angles. It takes its guard point for where he will
+        // have the ball, and comes out when he is no sooner than it. On the
+        // 160 strong/elite matches of `goalmine compare` (seeds 101-404) the
+        // goalie that still ran for those stood within 3 m of the ball at 73
+        // of the 279 shots it could reach 1-3 cycles early, and 69 of them
+        // scored (the real logs have no such shot). It concedes more goals a
+        // match for it (its runs won some pushes), but the shots it can reach
+        // now score as the real ones do; yielding only to an attacker two
+        // cycles sooner, or braking where it stood (session 10), left the
+        // reach-margin bins further from the real ones.
+        if shot || (!set && !self.sit.goalie_beaten() && self.sit.goalie_t <= self.sit.our_t) || loose {
             // A shot is met inside the area (the meeting point is), wherever the ball is now.
             let radius = if may_catch || (shot && !self.mem.back_pass_risk) { reach * (0.75 + 0.25 * skill) } else { ka * 0.9 };
             if let Some(meet) = self.goalie_meeting_point(k, radius, shot) {

@@ -250,6 +250,13 @@ impl Situation {
         }
     }
 
+    /// Whether an opponent gets to the ball before our goalie, who then
+    /// does not go for it (a dribbler's push, a through ball): it would
+    /// arrive beside him as he kicks. Within a cycle it still goes.
+    pub fn goalie_beaten(&self) -> bool {
+        self.goalie_t > 1 && self.opp_t < self.goalie_t
+    }
+
     /// Distance from `p` to the nearest enabled opponent.
     pub fn nearest_opp_dist(&self, p: Vec2) -> f64 {
         self.pl[11..].iter().filter(|o| o.enabled).map(|o| o.pos.dist(p)).fold(f64::MAX, f64::min)

@@ -55,7 +55,7 @@ fn frame_bits(frames: &[goalmine_core::Frame]) -> Vec<u8> {
 /// FNV-1a of the frames' bits and of the rcg and rcl bytes of `run(17)`, written by this code on one
 /// machine. The test holds on any x86-64 or aarch64 machine because every float the engine, the
 /// teams and the log writer compute is IEEE arithmetic or `goalmine_core::math` (docs/DETERMINISM.md).
-const PINNED_MATCH_FNV: (u64, u64, u64) = (0xf76f_d5cb_77a3_146b, 0x15cb_9d5e_a293_bc95, 0x20a1_3823_5db8_4cbb);
+const PINNED_MATCH_FNV: (u64, u64, u64) = (0xe2b2_023f_e82e_a098, 0xc17a_005e_7555_24b2, 0x8835_e706_4225_216a);
 
 #[test]
 fn the_same_match_and_log_bytes_on_every_machine() {

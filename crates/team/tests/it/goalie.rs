@@ -245,3 +245,30 @@ fn goalie_comes_out_for_a_pushed_ball_only_when_it_beats_the_dribbler_to_it() {
         }
     }
 }
+
+#[test]
+fn a_defender_goes_for_the_push_the_goalie_leaves_to_the_dribbler() {
+    // As above, the dribbler 1.5 m behind his push: the goalie, though
+    // quicker to the ball than our defender 9 m away, keeps its guard
+    // point, so the defender goes for it (before, both left it to the
+    // other, and the dribbler had the ball unchallenged). Quiet physics:
+    // in four cycles the defender closes 9.82 -> 6.44 m; the old one,
+    // holding its place in the shape, 9.82 -> 7.79 m.
+    let keeper = pid(Side::Left, 1);
+    let back = pid(Side::Left, 4);
+    let attacker = pid(Side::Right, 9);
+    let ball = Vec2::new(-40.3, 0.0);
+    let start = ball + Vec2::new(1.5, 0.0);
+    let mut w = world_with(quiet(Profile::v19()), &[(keeper, Vec2::new(-51.2, 0.0), 0.0), (back, Vec2::new(-46.0, 8.0), 90.0), (attacker, start, 180.0)]);
+    trainer::place_player(&mut w, attacker, start, Vec2::new(-0.6, 0.0), 180.0);
+    trainer::place_ball(&mut w, ball, Vec2::new(-0.7, 0.0));
+    let mut team = Team::new(Side::Left, &preset("elite").unwrap(), 5);
+    let mut frame = Frame::empty();
+    let mut tally = Tally::default();
+    let before = w.player(back).pos.dist(w.ball.pos);
+    for _ in 0..4 {
+        chase_cycle(&mut w, &mut frame, &mut team, attacker, &mut tally);
+    }
+    let after = w.player(back).pos.dist(w.ball.pos);
+    assert!(after < before - 3.0, "the defender did not go for the ball: {before:.2} -> {after:.2} m");
+}

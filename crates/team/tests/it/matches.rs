@@ -83,8 +83,8 @@ impl EventSink for Kicks {
 
 #[test]
 fn every_shot_intent_is_a_kick_of_its_shooter_in_that_cycle() {
-    // Half a match of two attacking presets: enough shots to check.
-    let strong = preset("club").unwrap();
+    // Two attacking presets, until ten shots (the first half at most).
+    let strong = preset("strong").unwrap();
     let mut l = Team::new(Side::Left, &strong, 5);
     let mut r = Team::new(Side::Right, &strong, 6);
     let mut w = goalmine_engine::World::new(Profile::v19(), 5).unwrap();
@@ -93,7 +93,7 @@ fn every_shot_intent_is_a_kick_of_its_shooter_in_that_cycle() {
     let mut kicks = Kicks::default();
     goalmine_engine::trainer::start(&mut w, &mut kicks);
     let mut intents = Vec::new();
-    while w.time < 2500 {
+    while w.time < 3000 && intents.len() < 10 {
         w.write_frame(&mut frame);
         let mut cmds = [goalmine_core::ClientCommand::NONE; 22];
         for (i, c) in cmds.iter_mut().enumerate() {
