@@ -144,9 +144,10 @@ impl Team {
         // 160 strong/elite matches of `goalmine compare` (seeds 101-404) the
         // goalie that still ran for those stood within 3 m of the ball at 73
         // of the 279 shots it could reach 1-3 cycles early, and 69 of them
-        // scored (the real logs have no such shot). It concedes more goals a
-        // match for it (its runs won some pushes), but the shots it can reach
-        // now score as the real ones do; yielding only to an attacker two
+        // scored (the real logs have no such shot). With our quickest field
+        // player going for the ball it leaves (`chaser`), the same matches
+        // have fewer goals (7.54 against 7.81 a match) and those shots score
+        // 0.49 against 0.56 (real 0.34); yielding only to an attacker two
         // cycles sooner, or braking where it stood (session 10), left the
         // reach-margin bins further from the real ones.
         if shot || (!set && !self.sit.goalie_beaten() && self.sit.goalie_t <= self.sit.our_t) || loose {

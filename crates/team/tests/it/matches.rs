@@ -105,7 +105,8 @@ fn every_shot_intent_is_a_kick_of_its_shooter_in_that_cycle() {
         intents.extend(l.take_intents());
         intents.extend(r.take_intents());
     }
-    assert!(!intents.is_empty());
+    // Nine on this seed: a floor, so the check never quietly runs on none.
+    assert!(intents.len() >= 3, "only {} shot intents", intents.len());
     for i in &intents {
         assert!(kicks.0.contains(&(i.time, i.shooter)), "intent without its kick: {i:?}");
         assert!((i.target.x.abs() - 52.5).abs() < 1e-9 && i.target.y.abs() < 7.01, "{i:?}");
