@@ -2,7 +2,7 @@
 //! never catches a back pass.
 
 use crate::support::*;
-use goalmine_core::{BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
+use goalmine_core::{math, normalize_angle, BodyCommand, ClientCommand, Frame, PlayMode, PlayerId, Profile, Side, Vec2};
 use goalmine_engine::{step, trainer, Observation, World};
 use goalmine_team::{preset, Team};
 
@@ -204,8 +204,7 @@ fn chase_cycle(w: &mut World, frame: &mut Frame, team: &mut Team, att: PlayerId,
     }
     let a = w.player(att);
     let to = w.ball.pos - a.pos;
-    let dir = (goalmine_core::math::atan2(to.y, to.x) - a.body).to_degrees();
-    let dir = (dir + 540.0) % 360.0 - 180.0;
+    let dir = normalize_angle(math::atan2(to.y, to.x) - a.body).to_degrees();
     cmds[att.index()] = ClientCommand::body(BodyCommand::Dash { power: 100.0, dir });
     step(w, &cmds, tally);
 }
